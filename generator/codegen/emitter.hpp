@@ -1,0 +1,34 @@
+// Writes a model's kernels, header, tables and MANIFEST through the templates/ folder.
+#pragma once
+
+#include "codegen/kernel.hpp"
+#include "core/model.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bikegen::codegen {
+
+struct EmitOptions {
+  std::filesystem::path templates_dir;
+  std::filesystem::path output_dir;  // the model folder is output_dir / prefix
+};
+
+struct EmittedModel {
+  std::string prefix;
+  std::vector<std::string> files;
+};
+
+// `kernels` are printed for `prefix`; `baked` (may be empty) gives the op counts of the
+// baked variant for the MANIFEST; `parameter_mode` says which of the two this one is.
+EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
+                        const std::vector<GeneratedKernel>& kernels,
+                        const std::vector<GeneratedKernel>& runtime_counterpart,
+                        const std::vector<GeneratedKernel>& baked_counterpart,
+                        const std::string& parameter_mode, const EmitOptions& opt);
+
+std::string tools_version_string();
+std::string c_string_escape(const std::string& s);
+
+}  // namespace bikegen::codegen

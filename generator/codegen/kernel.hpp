@@ -1,0 +1,53 @@
+// Kernel descriptions (plain data) and their translation into printed C.
+#pragma once
+
+#include "codegen/c_printer.hpp"
+#include "core/symbols.hpp"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace bikegen::codegen {
+
+// One output array of a kernel: a column-major rows x cols matrix (cols = 1: a vector).
+struct KernelArray {
+  std::string name;         // C name of the output pointer
+  std::string description;
+  int rows = 0;
+  int cols = 1;
+  std::vector<GiNaC::ex> entries;  // column-major
+  std::vector<std::string> row_names, col_names;
+};
+
+struct KernelSpec {
+  std::string name;  // without the model prefix, e.g. "forcing_jac_q_u_z"
+  std::string description;
+  std::vector<KernelArray> arrays;
+  bool takes_multiplier = false;  // extra `const double* a` argument after p
+  // Outputs a caller may pass as NULL (all arrays when there are several).
+  bool optional_outputs() const { return arrays.size() > 1; }
+};
+
+struct GeneratedKernel {
+  KernelSpec spec;
+  PrintedKernel code;
+  std::vector<std::string> used_arguments;  // of t, q, u, z, inputs, p, a
+  double seconds = 0.0;                     // time spent in CSE and printing
+  int extracted_pairs = 0;
+};
+
+// Builds the expression graph, runs CSE, prints. Symbols are read through `reg`. With
+// `baked`, every parameter is replaced by its value there (or its default) and constant
+// subexpressions are folded.
+GeneratedKernel generate_kernel(const KernelSpec& spec, const SymbolRegistry& reg,
+                                const std::map<std::string, double>* baked = nullptr);
+
+// C spelling of a symbol's local alias, e.g. q_x, p_mR, t.
+std::string symbol_alias(const SymbolInfo& s);
+// Array argument and index of a symbol, e.g. "q", 0.
+std::string symbol_argument(SymbolKind kind);
+
+}  // namespace bikegen::codegen

@@ -1,0 +1,61 @@
+// What a model file produces: its symbols, equations of motion, outputs and metadata.
+// Everything downstream (kernels, CSE, emission) works from this plain description.
+#pragma once
+
+#include "codegen/kernel.hpp"
+#include "core/symbols.hpp"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bikegen {
+
+struct ModelOutput {
+  std::string name;
+  std::string unit;
+  std::string description;
+  GiNaC::ex expr;
+};
+
+struct ModelDefinition {
+  std::string name;         // C prefix and folder name under generated/
+  std::string title;        // one line
+  std::string description;  // a paragraph: what the model is, its conventions
+  std::string source_file;  // model file, relative to the project root
+  std::shared_ptr<SymbolRegistry> symbols;
+
+  // M(q, p) u' = f(t, q, u, z, inputs, p);  q' = N(q) u;  z' = g(t, q, u, z, inputs, p)
+  std::vector<GiNaC::ex> mass_matrix;       // nu x nu, row-major
+  std::vector<GiNaC::ex> forcing;           // nu
+  std::vector<GiNaC::ex> coordinate_rates;  // nq
+  std::vector<GiNaC::ex> state_rates;       // nz
+  std::vector<ModelOutput> outputs;
+
+  std::vector<int> quaternions;             // q index of the scalar part of each unit quaternion
+  std::vector<std::string> notes;           // conventions, shown in the generated header
+  std::vector<codegen::KernelSpec> extra_kernels;
+  // Parameter values baked into the "_baked" variant (defaults where not given).
+  std::map<std::string, double> baked_parameters;
+  bool bake = false;                        // also emit <name>_baked
+};
+
+std::size_t nq(const ModelDefinition& m);
+std::size_t nu(const ModelDefinition& m);
+std::size_t nz(const ModelDefinition& m);
+
+// mass_matrix, forcing, dynamics, kinematics and their exact Jacobians, relaxation,
+// outputs: the kernels every model emits (see the table in README.md).
+std::vector<codegen::KernelSpec> standard_kernels(const ModelDefinition& m);
+
+// Column-major Jacobian of `f` with respect to `vars`, as a kernel array.
+codegen::KernelArray jacobian_array(const std::string& name, const std::string& description,
+                                    const std::vector<GiNaC::ex>& f,
+                                    const std::vector<GiNaC::ex>& vars,
+                                    const std::vector<std::string>& row_names,
+                                    const std::vector<std::string>& col_names);
+
+}  // namespace bikegen

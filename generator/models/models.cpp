@@ -1,0 +1,14 @@
+#include "models/models.hpp"
+
+namespace bikegen::models {
+
+const std::vector<CatalogueEntry>& catalogue() {
+  static const std::vector<CatalogueEntry> entries{
+      {"wheel_vcx", make_wheel_vcx},
+      {"wheel_vax", make_wheel_vax},
+      {"wheel_relax", make_wheel_relax},
+  };
+  return entries;
+}
+
+}  // namespace bikegen::models

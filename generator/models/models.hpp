@@ -1,0 +1,24 @@
+// The catalogue of models the generator knows. A new model is one new file in this
+// folder and one line in models.cpp.
+#pragma once
+
+#include "core/model.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bikegen::models {
+
+struct CatalogueEntry {
+  std::string name;
+  std::function<ModelDefinition()> make;
+};
+
+const std::vector<CatalogueEntry>& catalogue();
+
+ModelDefinition make_wheel_vcx();
+ModelDefinition make_wheel_vax();
+ModelDefinition make_wheel_relax();
+
+}  // namespace bikegen::models

@@ -1,0 +1,141 @@
+// The single wheel of section 2 of the wheel paper: a knife-edge disc, one free rigid
+// body with six degrees of freedom, on the road z = 0 through the linear tyre model.
+//
+// Coordinates: centre position (x, y, z) and the unit quaternion (qw, qx, qy, qz) of the
+// wheel frame W (axle along W's y axis), so that no orientation locks: the paper found
+// that xyz Euler angles lock after a quarter turn of the wheel. Speeds: the inertial
+// velocity of the centre and the angular velocity in W. The inertia is then constant and
+// M = diag(m, m, m, Ixx, Iyy, Izz).
+#include "core/nonsmooth.hpp"
+#include "mechanics/kane.hpp"
+#include "models/models.hpp"
+#include "tyre/tyre.hpp"
+
+namespace bikegen::models {
+
+using GiNaC::ex;
+using mech::Frame;
+using mech::Mat3;
+using mech::Vec3;
+using mech::Vector;
+
+namespace {
+
+ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
+  auto reg = std::make_shared<SymbolRegistry>();
+  SymbolRegistry& R = *reg;
+
+  // Coordinates and speeds, in their fixed order.
+  const ex x = R.coordinate("x", "m", "wheel centre position, x");
+  const ex y = R.coordinate("y", "m", "wheel centre position, y");
+  const ex z = R.coordinate("z", "m", "wheel centre height", 0.3);
+  const ex qw = R.coordinate("qw", "-", "orientation quaternion, scalar part", 1.0);
+  const ex qx = R.coordinate("qx", "-", "orientation quaternion, x part");
+  const ex qy = R.coordinate("qy", "-", "orientation quaternion, y part");
+  const ex qz = R.coordinate("qz", "-", "orientation quaternion, z part");
+  const ex vx = R.speed("vx", "m/s", "wheel centre velocity, x (inertial)");
+  const ex vy = R.speed("vy", "m/s", "wheel centre velocity, y (inertial)");
+  const ex vz = R.speed("vz", "m/s", "wheel centre velocity, z (inertial)");
+  const ex wx = R.speed("wx", "rad/s", "angular velocity about the wheel's x axis");
+  const ex wy = R.speed("wy", "rad/s", "angular velocity about the axle (wheel y axis)");
+  const ex wz = R.speed("wz", "rad/s", "angular velocity about the wheel's z axis");
+
+  tyre::TyreStates states;
+  if (variant == tyre::SlipVariant::kRelaxation) states = tyre::declare_states(R, "", "tyre");
+
+  // Parameters: the benchmark rear wheel (Meijaard et al. 2007) and a bicycle tyre.
+  const ex m = R.parameter("m", "kg", "wheel mass", 2.0);
+  const ex Ixx = R.parameter("Ixx", "kg*m^2", "diametral moment of inertia (Izz = Ixx)", 0.0603);
+  const ex Iyy = R.parameter("Iyy", "kg*m^2", "polar moment of inertia about the axle", 0.12);
+  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", 9.81);
+  tyre::TyreDefaults td;
+  td.radius = 0.3;
+  // Load-normalised cornering stiffness 11.46 /rad (Dressel 2013, via the kick-plate
+  // model) at the static load m g = 19.62 N; longitudinal equal to lateral, as the brush
+  // model gives for an isotropic tread.
+  td.C_alpha = 11.46 * 2.0 * 9.81;
+  td.C_kappa = 11.46 * 2.0 * 9.81;
+  const tyre::TyreParameters tp = tyre::declare_parameters(R, "", "tyre", variant, td);
+
+  // Kinematics: x' = v, quaternion rate from the body angular velocity.
+  const Vec3 omega_w(wx, wy, wz);
+  const auto qrate = mech::quaternion_rate(qw, qx, qy, qz, omega_w);
+  std::vector<ex> qdot{vx, vy, vz, qrate[0], qrate[1], qrate[2], qrate[3]};
+  mech::TimeDerivative dt(R, qdot);
+
+  Frame N("N");
+  const Mat3 Rnw = mech::quaternion_rotation(qw, qx, qy, qz);
+  Frame W("W", N, Rnw, omega_w);
+
+  const Vec3 centre(x, y, z);
+  const Vec3 v(vx, vy, vz);
+  mech::RigidBody wheel{"wheel", &W, m, Mat3::diagonal(Ixx, Iyy, Ixx), Vector(N, centre), Vector(N, v)};
+
+  tyre::WheelMotion motion{centre, v, Rnw * Vec3(0, 1, 0), Rnw * omega_w};
+  const tyre::TyreContact c = tyre::contact(motion, tp, variant, dt, states);
+
+  mech::KaneMethod kane(R, dt);
+  kane.add_body(wheel);
+  kane.add_force(Vector(N, v), Vector(N, Vec3(0, 0, -m * g)));
+  kane.add_force(Vector(N, c.v_s), Vector(N, c.force));
+  const mech::KaneEquations eq = kane.equations();
+
+  ModelDefinition def;
+  def.name = name;
+  def.title = std::string("Knife-edge wheel with a linear tyre, ") + tyre::variant_name(variant);
+  def.description =
+      "A knife-edge disc (the benchmark rear wheel) as a free rigid body on the road z = 0, "
+      "touching it through the linear tyre model of the wheel paper (de Vries and den Brok), "
+      "section 2: contact geometry eqs. (1)-(4), slip velocity eq. (5), contact-point "
+      "propagation speed eqs. (7)-(17), slip eq. (18) or relaxation, linear forces. "
+      "Inertial axes: x, y horizontal, z up; the axle is the wheel frame's y axis.";
+  def.source_file = "generator/models/wheel.cpp";
+  def.symbols = reg;
+  for (const auto& row : eq.mass_matrix) def.mass_matrix.insert(def.mass_matrix.end(), row.begin(), row.end());
+  def.forcing = eq.forcing;
+  def.coordinate_rates = qdot;
+  def.state_rates = c.state_rates;
+  def.quaternions = {3};
+  def.bake = variant == tyre::SlipVariant::kContactSpeed;
+  def.notes = {
+      "Slip: kappa = -v_sx/(|v| + eps), tan(alpha) = -v_sy/(|v| + eps) with v = v_cx (model "
+      "wheel_vcx) or v = v_ax (wheel_vax); wheel_relax integrates sigma kappa' + |v_cx| kappa "
+      "= -v_sx and likewise alpha instead. e_l points forward, e_t to the left.",
+      "The quaternion is assumed to have unit norm; the runtime keeps it on the unit sphere.",
+  };
+
+  const ex potential = m * g * z;
+  const ex kinetic = kane.kinetic_energy();
+  def.outputs = {
+      {"v_ax", "m/s", "wheel-centre speed along e_l", c.v_ax},
+      {"v_cx", "m/s", "contact-point propagation speed (v_a + r') . e_l", c.v_cx},
+      {"r_dot_el", "m/s", "r' . e_l from the symbolic time derivative of r", c.r_dot_el},
+      {"r_dot_el_eq17", "m/s", "r' . e_l from the closed form of eq. (17)", c.r_dot_el_eq17},
+      {"v_sx", "m/s", "longitudinal slip velocity v_s . e_l", c.v_sx},
+      {"v_sy", "m/s", "lateral slip velocity v_s . e_t", c.v_sy},
+      {"kappa", "-", "longitudinal slip", c.kappa},
+      {"alpha", "rad", "slip angle", c.alpha},
+      {"Fx", "N", "longitudinal tyre force along e_l", c.Fx},
+      {"Fy", "N", "lateral tyre force along e_t", c.Fy},
+      {"Fz", "N", "normal load", c.Fz},
+      {"height", "m", "height of the contact point above the road, eq. (4)", c.height},
+      {"sin_theta", "-", "|n x e_s|: 1 upright, 0 lying flat", c.sin_theta},
+      {"camber", "rad", "camber angle, positive leaning to the left of e_l", c.camber},
+      {"spin", "rad/s", "angular velocity about the axle", wy},
+      {"x_contact", "m", "contact point position, x", x + c.r[0]},
+      {"y_contact", "m", "contact point position, y", y + c.r[1]},
+      {"kinetic_energy", "J", "kinetic energy", kinetic},
+      {"potential_energy", "J", "gravitational potential energy m g z", potential},
+      {"spring_energy", "J", "energy in the tyre's springs", c.spring_energy},
+      {"energy", "J", "total energy: kinetic + gravity + tyre springs", kinetic + potential + c.spring_energy},
+  };
+  return def;
+}
+
+}  // namespace
+
+ModelDefinition make_wheel_vcx() { return make_wheel(tyre::SlipVariant::kContactSpeed, "wheel_vcx"); }
+ModelDefinition make_wheel_vax() { return make_wheel(tyre::SlipVariant::kCentreSpeed, "wheel_vax"); }
+ModelDefinition make_wheel_relax() { return make_wheel(tyre::SlipVariant::kRelaxation, "wheel_relax"); }
+
+}  // namespace bikegen::models

@@ -139,6 +139,7 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
   common.set("banner", banner);
   common.set("prefix", prefix);
   common.set("PREFIX", upper(prefix));
+  common.set("guard", upper(prefix) + "_H");
   common.set("Type", camel(prefix));
   common.set("title", c_string_escape(m.title));
   common.set("nq", std::to_string(r.size(SymbolKind::kCoordinate)));

@@ -1,0 +1,82 @@
+// Shared pieces of the bikesim commands: parameter overrides, summaries, result files.
+#pragma once
+
+#include "csv.hpp"
+#include "model_info.hpp"
+#include "parameters.hpp"
+#include "simulator.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace bikedyn::cli {
+
+// Applies a parameter file and `name=value` overrides to p.
+template <class Model>
+void apply_overrides(const std::string& file, const std::vector<std::string>& overrides, double* p) {
+  if (!file.empty()) apply_parameters(read_parameter_file(file), Model::p_names(), p);
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--param expects name=value, got '" + o + "'");
+    const std::string name = o.substr(0, eq);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(o.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != o.size() - eq - 1 || !std::isfinite(v))
+      throw std::invalid_argument("--param " + name + ": '" + o.substr(eq + 1) + "' is not a finite number");
+    p[ModelInfo<Model>::p(name)] = v;
+  }
+}
+
+inline void print_stats(const SolverStats& s) {
+  std::cout << fmt::format(
+      "  CVODE: {} steps, {} right-hand sides (+{} for difference Jacobians), {} Jacobians,\n"
+      "         {} error-test failures, {} Newton iterations, {} Newton failures, {} projections,\n"
+      "         last step {:.3g} s\n",
+      s.steps, s.rhs_evals, s.fd_rhs_evals, s.jac_evals, s.error_test_fails, s.newton_iters,
+      s.newton_conv_fails, s.projections, s.last_step);
+}
+
+// Writes t, every state and every output of a run to a CSV file.
+inline void write_result_csv(const SimulationResult& r, const std::string& path) {
+  std::vector<std::string> header{"t"};
+  std::vector<std::vector<double>> cols{r.t};
+  for (int i = 0; i < r.n_state; ++i) {
+    header.push_back(r.state_names[i]);
+    std::vector<double> c(r.samples());
+    for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.state(k, i);
+    cols.push_back(std::move(c));
+  }
+  for (int i = 0; i < r.n_outputs; ++i) {
+    header.push_back(r.output_names[i]);
+    std::vector<double> c(r.samples());
+    for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.output(k, i);
+    cols.push_back(std::move(c));
+  }
+  write_csv(path, header, cols);
+}
+
+inline std::vector<double> output_column(const SimulationResult& r, const std::string& name) {
+  int idx = -1;
+  for (int i = 0; i < r.n_outputs; ++i)
+    if (r.output_names[i] == name) idx = i;
+  if (idx < 0) throw std::invalid_argument("no output named " + name);
+  std::vector<double> c(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.output(k, idx);
+  return c;
+}
+
+inline std::string ensure_dir(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace bikedyn::cli

@@ -1,0 +1,114 @@
+// bikesim simulate euler-disc: the single tyred wheel rolling slowly enough to fall and
+// spin like a coin on a table (the wheel paper's Figure 4 case).
+#include "commands.hpp"
+#include "common.hpp"
+#include "plot.hpp"
+#include "wheel.hpp"
+
+#include "wheel_relax.hpp"
+#include "wheel_vax.hpp"
+#include "wheel_vcx.hpp"
+
+#include <chrono>
+#include <memory>
+
+namespace bikedyn::cli {
+
+namespace {
+
+struct EulerDiscOptions {
+  std::string slip = "vcx";
+  RollingWheelStart start;
+  double t_end = 20.0;
+  double dt = 0.001;
+  double flat = 0.1;  // stop when sin(theta) falls below this
+  double rtol = 1e-8, atol = 1e-10;
+  bool fd_jacobian = false;
+  bool plot = true;
+  std::string out = "out";
+  std::string params_file;
+  std::vector<std::string> params;
+};
+
+template <class Model>
+int run_euler_disc(const EulerDiscOptions& o) {
+  using Sim = Simulator<Model>;
+  typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
+  apply_overrides<Model>(o.params_file, o.params, p.data());
+  SolverOptions so;
+  so.rtol = o.rtol;
+  so.atol = o.atol;
+  so.analytic_jacobian = !o.fd_jacobian;
+  Sim sim(p, so);
+  sim.add_stop({"sin_theta", o.flat, -1, "the wheel lies nearly flat"});
+  const auto x0 = rolling_wheel_state<Model>(p, o.start);
+
+  std::cout << fmt::format("Euler disc, model {} ({})\n", Model::kName, Model::title());
+  std::cout << fmt::format("  start: speed {} m/s, lean {} deg, heading {} deg; stop when sin(theta) < {} or t = {} s\n",
+                           o.start.speed, o.start.lean_deg, o.start.heading_deg, o.flat, o.t_end);
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationResult r = sim.run(x0, 0.0, o.t_end, o.dt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/euler_disc_" + o.slip;
+  write_result_csv(r, base + ".csv");
+  const auto energy = output_column(r, "energy");
+  const auto sin_theta = output_column(r, "sin_theta");
+  std::cout << fmt::format("  {}: {}\n", r.ok() ? "stopped" : "FAILED", r.message);
+  std::cout << fmt::format("  {} samples to t = {:.6g} s; lean at the end {:.2f} deg; energy {:.6g} J -> {:.6g} J\n",
+                           r.samples(), r.t_stop, std::acos(std::min(1.0, sin_theta.back())) * 180 / M_PI,
+                           energy.front(), energy.back());
+  print_stats(r.stats);
+  std::cout << fmt::format("  wall time {:.3f} s\n", wall);
+  std::cout << "  wrote " << base << ".csv\n";
+
+  if (o.plot) {
+    PlotSpec spec;
+    spec.title = fmt::format("Euler disc ({}): initial speed {} m/s, lean {} deg", Model::kName,
+                             o.start.speed, o.start.lean_deg);
+    spec.xlabel = "time [s]";
+    spec.ylabel = "v_ax, wheel-centre speed along e_l [m/s]";
+    spec.y2label = "v_cx, contact-point propagation speed [m/s]";
+    spec.zero_line = true;
+    spec.series.push_back({"v_ax (left axis)", r.t, output_column(r, "v_ax"), "lines", 1, "#1f77b4", 1.5});
+    spec.series.push_back({"v_cx (right axis)", r.t, output_column(r, "v_cx"), "lines", 2, "#d62728", 1.5});
+    std::string why;
+    if (plot_png(spec, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return r.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_wheel_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+  auto o = std::make_shared<EulerDiscOptions>();
+  CLI::App* c = simulate.add_subcommand(
+      "euler-disc",
+      "A single tyred wheel started rolling slowly: it falls and spins down like a coin on a "
+      "table (the wheel paper's Figure 4). Writes CSV and a PNG of v_ax and v_cx.");
+  c->add_option("--slip", o->slip, "slip normalisation: vcx (contact-point speed), vax (wheel-centre speed), relax (relaxation)")
+      ->check(CLI::IsMember({"vcx", "vax", "relax"}))
+      ->capture_default_str();
+  c->add_option("--speed", o->start.speed, "initial forward speed [m/s]")->capture_default_str();
+  c->add_option("--lean", o->start.lean_deg, "initial lean from vertical [deg]")->capture_default_str();
+  c->add_option("--heading", o->start.heading_deg, "initial heading [deg]")->capture_default_str();
+  c->add_option("--t-end", o->t_end, "end time [s]")->capture_default_str();
+  c->add_option("--dt", o->dt, "output interval [s]")->capture_default_str();
+  c->add_option("--flat", o->flat, "stop when sin(theta) = |n x e_s| falls below this")->capture_default_str();
+  c->add_option("--rtol", o->rtol, "CVODE relative tolerance")->capture_default_str();
+  c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
+  c->add_flag("--fd-jacobian", o->fd_jacobian, "use CVODE's difference-quotient Jacobian instead of the generated one");
+  c->add_option("--params", o->params_file, "parameter file (name = value lines)");
+  c->add_option("-p,--param", o->params, "override a parameter: name=value (repeatable)");
+  c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
+  c->add_flag("!--no-plot", o->plot, "skip the PNG plot");
+  actions.push_back({c, [o]() {
+                       if (o->slip == "vcx") return run_euler_disc<models::WheelVcx>(*o);
+                       if (o->slip == "vax") return run_euler_disc<models::WheelVax>(*o);
+                       return run_euler_disc<models::WheelRelax>(*o);
+                     }});
+}
+
+}  // namespace bikedyn::cli

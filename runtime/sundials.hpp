@@ -1,0 +1,96 @@
+// RAII owners of the SUNDIALS objects the runtime uses (SUNDIALS 6.x C API).
+#pragma once
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_proj.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace bikedyn {
+
+class SundialsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline void check_flag(int flag, const char* what) {
+  if (flag < 0) throw SundialsError(std::string(what) + " failed with flag " + std::to_string(flag));
+}
+
+class SunContext {
+ public:
+  SunContext() {
+    if (SUNContext_Create(nullptr, &ctx_) != 0) throw SundialsError("SUNContext_Create failed");
+  }
+  ~SunContext() { SUNContext_Free(&ctx_); }
+  SunContext(const SunContext&) = delete;
+  SunContext& operator=(const SunContext&) = delete;
+  operator SUNContext() const { return ctx_; }
+
+ private:
+  SUNContext ctx_ = nullptr;
+};
+
+class SerialVector {
+ public:
+  SerialVector(sunindextype n, SUNContext ctx) : v_(N_VNew_Serial(n, ctx)) {
+    if (!v_) throw SundialsError("N_VNew_Serial failed");
+  }
+  ~SerialVector() { N_VDestroy(v_); }
+  SerialVector(const SerialVector&) = delete;
+  SerialVector& operator=(const SerialVector&) = delete;
+  operator N_Vector() const { return v_; }
+  double* data() const { return N_VGetArrayPointer(v_); }
+
+ private:
+  N_Vector v_;
+};
+
+class DenseMatrix {
+ public:
+  DenseMatrix(sunindextype n, SUNContext ctx) : m_(SUNDenseMatrix(n, n, ctx)) {
+    if (!m_) throw SundialsError("SUNDenseMatrix failed");
+  }
+  ~DenseMatrix() { SUNMatDestroy(m_); }
+  DenseMatrix(const DenseMatrix&) = delete;
+  DenseMatrix& operator=(const DenseMatrix&) = delete;
+  operator SUNMatrix() const { return m_; }
+
+ private:
+  SUNMatrix m_;
+};
+
+class DenseLinearSolver {
+ public:
+  DenseLinearSolver(N_Vector y, SUNMatrix a, SUNContext ctx) : ls_(SUNLinSol_Dense(y, a, ctx)) {
+    if (!ls_) throw SundialsError("SUNLinSol_Dense failed");
+  }
+  ~DenseLinearSolver() { SUNLinSolFree(ls_); }
+  DenseLinearSolver(const DenseLinearSolver&) = delete;
+  DenseLinearSolver& operator=(const DenseLinearSolver&) = delete;
+  operator SUNLinearSolver() const { return ls_; }
+
+ private:
+  SUNLinearSolver ls_;
+};
+
+class CvodeMemory {
+ public:
+  explicit CvodeMemory(SUNContext ctx) : mem_(CVodeCreate(CV_BDF, ctx)) {
+    if (!mem_) throw SundialsError("CVodeCreate failed");
+  }
+  ~CvodeMemory() { CVodeFree(&mem_); }
+  CvodeMemory(const CvodeMemory&) = delete;
+  CvodeMemory& operator=(const CvodeMemory&) = delete;
+  void* get() const { return mem_; }
+
+ private:
+  void* mem_;
+};
+
+}  // namespace bikedyn

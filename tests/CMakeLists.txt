@@ -1,1 +1,13 @@
+# ctest suite. Each test file is one executable; gtest cases are registered one by one.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# bikedyn_test(<name> SOURCES ... LIBS ...)
+function(bikedyn_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  bikedyn_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()

@@ -172,7 +172,7 @@ int wheel_relax_relaxation_jac_inputs(double t, const double* q, const double* u
 
 /* df/d(q, u, z).
  *   jac: 6 x 15
- *   1222 operations after CSE. */
+ *   1220 operations after CSE. */
 int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 1222 (395 add, 789 mul, 3 div, 29 neg, 4 call,
- * 2 branch); 302 temporaries. */
+ * Operations: 1220 (394 add, 788 mul, 3 div, 29 neg, 4 call,
+ * 2 branch); 301 temporaries. */
 int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {
   (void)t;
@@ -94,8 +94,8 @@ int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, co
   const double t60 = t15*t59;
   const double t61 = t35 + 4.0*t60;
   const double t62 = t61*t28;
-  const double t63 = t8*t61;
-  const double t64 = p_r*t63;
+  const double t63 = t8*p_r;
+  const double t64 = t61*t63;
   const double t65 = -2.0*t64;
   const double t66 = (t2*t18 + t31*t9)*t33;
   const double t67 = 4.0*t66;
@@ -332,7 +332,6 @@ int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, co
   const double t298 = t15*t76;
   const double t299 = 2.0*t28;
   const double t300 = t15*t114;
-  const double t301 = t28*t63;
 
 
   jac[0] = 0.0;
@@ -416,14 +415,14 @@ int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, co
   jac[78] = t76*t93;
   jac[79] = t76*t90;
   jac[80] = 0.0;
-  jac[81] = -2.0*(t56*t28 + t8*t51)*t298;
-  jac[82] = -(t2*t62 + t63*t264)*t298;
+  jac[81] = -2.0*(t56*t28 + t50*t63)*t298;
+  jac[82] = -(t2*t62 + t8*t61*t264)*t298;
   jac[83] = -(t69*t299 + t71*t165)*t298;
   jac[84] = t83*t114;
   jac[85] = t114*t93;
   jac[86] = 0.0;
   jac[87] = (t56*t264 - t50*t28)*t300;
-  jac[88] = -2.0*(t301 - t301)*t300;
+  jac[88] = 0.0*t300;
   jac[89] = (t69*t264 + t71*t299)*t300;
 
   for (int i = 0; i < 90; ++i)

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 2307 (813 add, 1426 mul, 7 div, 51 neg, 7 call,
- * 3 branch); 526 temporaries. */
+ * Operations: 2306 (812 add, 1426 mul, 7 div, 51 neg, 7 call,
+ * 3 branch); 525 temporaries. */
 int wheel_vcx_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {
   (void)t;
@@ -523,42 +523,41 @@ int wheel_vcx_forcing_jac_q_u_z(double t, const double* q, const double* u, cons
   const double t487 = t486*t481 + t10*t477 + t25*t480;
   const double t488 = t5*t478 + t5*t477 - t14*t486*t25*t275;
   const double t489 = t3*t487;
-  const double t490 = t105*t144;
-  const double t491 = -2.0*t152;
-  const double t492 = p_cz*t122;
-  const double t493 = t14*t117*t492;
-  const double t494 = t492*t126;
-  const double t495 = t135*t492;
-  const double t496 = t148*t492;
-  const double t497 = t3*(q_qx*t107 + t98*q_qy + q_qz*t106 - t103*q_qw) - t10*(t57*q_qw + t85*q_qx + q_qz*t67 - t82*q_qy);
-  const double t498 = t175*t252;
-  const double t499 = t497*t498;
-  const double t500 = 2.0*t113;
-  const double t501 = t495*t500 - (2.0*t14*t497*t274 - t111*t14*(t138*t451 - t130*t105))*t275;
-  const double t502 = p_cz*t37;
-  const double t503 = t133*t502;
-  const double t504 = t138*t105 + t3*t131;
-  const double t505 = t25*t499 + t288*t503 - t501*t3 - t504*t287;
-  const double t506 = t14*t505;
-  const double t507 = t504*t393 + t10*t501 + t283*t503 + t46*t499;
-  const double t508 = t14*t507;
-  const double t509 = t148*t495;
-  const double t510 = u_wy*p_Ixx - u_wy*p_Iyy;
-  const double t511 = (q_qz*t57 - t67*q_qw - t82*q_qx - t85*q_qy)*t10 + (t107*q_qy + t103*q_qz + t106*q_qw - t98*q_qx)*t3;
-  const double t512 = (t14*t511*t274 - t111*t14*(t490 - t490))*t275;
-  const double t513 = t511*t498;
-  const double t514 = t10*t143 + t144*t451;
-  const double t515 = t14*(t512*t132 + t26*t513 - t514*t287);
-  const double t516 = t10*t512;
-  const double t517 = t14*(t125*t513 - t516 - t514*t45*t255);
-  const double t518 = -t155*t105 - t152*t40;
-  const double t519 = (q_qz*t107 - t106*q_qx - t103*q_qy - t98*q_qw)*t3 - t10*(t57*q_qy + t82*q_qw + q_qz*t85 - t67*q_qx);
-  const double t520 = t519*t498;
-  const double t521 = t147*t502;
-  const double t522 = t496*t500 - (t14*t519*t274 - t14*(t156*t15 + t485)*t111)*t275;
-  const double t523 = t176*t521;
-  const double t524 = t14*(t10*t522 + t125*t520 + t521*t283 + t518*t309);
-  const double t525 = t14*(t25*t520 + t518*t287 + t522*t40 + t26*t523);
+  const double t490 = -2.0*t152;
+  const double t491 = p_cz*t122;
+  const double t492 = t14*t117*t491;
+  const double t493 = t491*t126;
+  const double t494 = t135*t491;
+  const double t495 = t148*t491;
+  const double t496 = t3*(q_qx*t107 + t98*q_qy + q_qz*t106 - t103*q_qw) - t10*(t57*q_qw + t85*q_qx + q_qz*t67 - t82*q_qy);
+  const double t497 = t175*t252;
+  const double t498 = t496*t497;
+  const double t499 = 2.0*t113;
+  const double t500 = t494*t499 - (2.0*t14*t496*t274 - t111*t14*(t138*t451 - t130*t105))*t275;
+  const double t501 = p_cz*t37;
+  const double t502 = t133*t501;
+  const double t503 = t138*t105 + t3*t131;
+  const double t504 = t25*t498 + t288*t502 - t500*t3 - t503*t287;
+  const double t505 = t14*t504;
+  const double t506 = t503*t393 + t10*t500 + t283*t502 + t46*t498;
+  const double t507 = t14*t506;
+  const double t508 = t148*t494;
+  const double t509 = u_wy*p_Ixx - u_wy*p_Iyy;
+  const double t510 = (q_qz*t57 - t67*q_qw - t82*q_qx - t85*q_qy)*t10 + (t107*q_qy + t103*q_qz + t106*q_qw - t98*q_qx)*t3;
+  const double t511 = (0.0*t111*t14 + t14*t510*t274)*t275;
+  const double t512 = t510*t497;
+  const double t513 = t10*t143 + t144*t451;
+  const double t514 = t14*(t511*t132 + t26*t512 - t513*t287);
+  const double t515 = t10*t511;
+  const double t516 = t14*(t125*t512 - t515 - t513*t45*t255);
+  const double t517 = -t155*t105 - t152*t40;
+  const double t518 = (q_qz*t107 - t106*q_qx - t103*q_qy - t98*q_qw)*t3 - t10*(t57*q_qy + t82*q_qw + q_qz*t85 - t67*q_qx);
+  const double t519 = t518*t497;
+  const double t520 = t147*t501;
+  const double t521 = t495*t499 - (t14*t518*t274 - t14*(t156*t15 + t485)*t111)*t275;
+  const double t522 = t176*t520;
+  const double t523 = t14*(t10*t521 + t125*t519 + t520*t283 + t517*t309);
+  const double t524 = t14*(t25*t519 + t517*t287 + t521*t40 + t26*t522);
 
 
   jac[0] = 0.0;
@@ -613,32 +612,32 @@ int wheel_vcx_forcing_jac_q_u_z(double t, const double* q, const double* u, cons
   jac[49] = -t488;
   jac[50] = 0.0;
   jac[51] = t488*t131 + t489*t291;
-  jac[52] = 2.0*(t145*t488 + t487*t490);
-  jac[53] = t489*t423 + t488*t491;
-  jac[54] = t493;
-  jac[55] = -t494;
-  jac[56] = -t492;
-  jac[57] = t494*t131 - t493*t484 - 2.0*t495;
-  jac[58] = t494*t146 - t143*t493;
-  jac[59] = -4.0*t496 - t494*t153 - 2.0*t156*t493;
-  jac[60] = -2.0*t506;
-  jac[61] = -t508;
-  jac[62] = -2.0*t495;
-  jac[63] = t508*t131 + t506*t291 - 4.0*t135*t135*t492;
-  jac[64] = 2.0*(t142*t215*t505 + t142*t507*t242);
-  jac[65] = t508*t491 + t506*t423 + t510 - 8.0*t509;
-  jac[66] = -t515;
-  jac[67] = -t14*(t514*t293 + t46*t513 - 2.0*t516);
+  jac[52] = 2.0*(t145*t488 + t487*t105*t144);
+  jac[53] = t489*t423 + t488*t490;
+  jac[54] = t492;
+  jac[55] = -t493;
+  jac[56] = -t491;
+  jac[57] = t493*t131 - t492*t484 - 2.0*t494;
+  jac[58] = t493*t146 - t143*t492;
+  jac[59] = -4.0*t495 - t493*t153 - 2.0*t156*t492;
+  jac[60] = -2.0*t505;
+  jac[61] = -t507;
+  jac[62] = -2.0*t494;
+  jac[63] = t507*t131 + t505*t291 - 4.0*t135*t135*t491;
+  jac[64] = 2.0*(t142*t215*t504 + t142*t506*t242);
+  jac[65] = t507*t490 + t505*t423 + t509 - 8.0*t508;
+  jac[66] = -t514;
+  jac[67] = -t14*(t513*t293 + t46*t512 - 2.0*t515);
   jac[68] = 0.0;
-  jac[69] = t515*t484 + u_wz*p_Iyy + t517*t400 - u_wz*p_Ixx;
-  jac[70] = t517*t320 + t515*t143;
-  jac[71] = 2.0*t515*t156 + p_Ixx*u_wx - p_Iyy*u_wx - t517*t453;
-  jac[72] = -t14*(t518*t465 + t26*t520 + 4.0*t288*t521 - 4.0*t522*t3);
-  jac[73] = -t14*(t413*t523 + t46*t520 + t518*t285 + t522*t92);
-  jac[74] = -4.0*t496;
-  jac[75] = -t524*t311 - t525*t450 - 8.0*t509 - t510;
-  jac[76] = t524*t320 + t525*t415;
-  jac[77] = t525*t423 + t524*t334 - 16.0*t148*t148*t492;
+  jac[69] = t514*t484 + u_wz*p_Iyy + t516*t400 - u_wz*p_Ixx;
+  jac[70] = t516*t320 + t514*t143;
+  jac[71] = 2.0*t514*t156 + p_Ixx*u_wx - p_Iyy*u_wx - t516*t453;
+  jac[72] = -t14*(t517*t465 + t26*t519 + 4.0*t288*t520 - 4.0*t521*t3);
+  jac[73] = -t14*(t413*t522 + t46*t519 + t517*t285 + t521*t92);
+  jac[74] = -4.0*t495;
+  jac[75] = -t523*t311 - t524*t450 - 8.0*t508 - t509;
+  jac[76] = t523*t320 + t524*t415;
+  jac[77] = t524*t423 + t523*t334 - 16.0*t148*t148*t491;
 
   for (int i = 0; i < 78; ++i)
     if (!isfinite(jac[i])) return 1;

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Mass matrix and forcing together, sharing their subexpressions.
- * Operations: 275 (81 add, 180 mul, 3 div, 6 neg, 4 call,
- * 1 branch); 69 temporaries. */
+ * Operations: 271 (79 add, 178 mul, 3 div, 6 neg, 4 call,
+ * 1 branch); 67 temporaries. */
 int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing) {
   (void)t;
@@ -87,11 +87,9 @@ int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const d
   const double t61 = q_z + t28;
   const double t62 = -t61;
   const double t63 = fmax(-4000.0*(t34*t60 + t26*t21*t39 + u_vz) - 120000.0*t61, 0.0)*(t62 > 0.0 ? 1.0 : 0.0);
-  const double t64 = u_wy*u_wz;
-  const double t65 = 2.0*t58;
-  const double t66 = t35 + 1.2*t9*t17*t17;
-  const double t67 = 2.0*t59;
-  const double t68 = u_wx*u_wy;
+  const double t64 = 2.0*t58;
+  const double t65 = t35 + 1.2*t9*t17*t17;
+  const double t66 = 2.0*t59;
 
   if (mass_matrix) {
   mass_matrix[0] = 2.0;
@@ -138,9 +136,9 @@ int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const d
   forcing[0] = -t58;
   forcing[1] = -t59;
   forcing[2] = t63 - 19.62;
-  forcing[3] = 0.12*t64 + (t13*t60 + t23*t35)*t65 + 2.0*(t32*t47 + t23*t39)*t21*t63 + (2.4*t13*t30 + t32*t28)*t59 - 0.0603*t64;
-  forcing[4] = t58*t6*t66 + t2*t66*t67;
-  forcing[5] = (t31*t28 + 0.6*t19*t30)*t67 + 0.3*(t19*t22 + t24*t27)*t65 + 4.0*(0.6*t24*t2 + t31*t47)*t21*t63 + 0.0603*t68 - 0.12*t68;
+  forcing[3] = (t13*t60 + t23*t35)*t64 + 0.059699999999999996*u_wy*u_wz + 2.0*(t32*t47 + t23*t39)*t21*t63 + (2.4*t13*t30 + t32*t28)*t59;
+  forcing[4] = t58*t6*t65 + t2*t65*t66;
+  forcing[5] = (t31*t28 + 0.6*t19*t30)*t66 + 0.3*(t19*t22 + t24*t27)*t64 + 4.0*(0.6*t24*t2 + t31*t47)*t21*t63 - 0.059699999999999996*u_wy*u_wx;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;

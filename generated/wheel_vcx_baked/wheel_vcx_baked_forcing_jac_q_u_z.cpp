@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 2177 (771 add, 1367 mul, 6 div, 25 neg, 5 call,
- * 3 branch); 502 temporaries. */
+ * Operations: 2169 (766 add, 1363 mul, 6 div, 26 neg, 5 call,
+ * 3 branch); 501 temporaries. */
 int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {
   (void)t;
@@ -493,38 +493,37 @@ int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u
   const double t467 = t466*t281 + 899.3808000000001*t21*t459 - 899.3808000000001*t21*t460;
   const double t468 = t20*t460 + t25*t226*t466 - t233*t458*t26*t223;
   const double t469 = 224.84520000000003*t468*t12;
-  const double t470 = t292*t200;
-  const double t471 = -8000.0*t47;
-  const double t472 = -16000.0*t51;
-  const double t473 = t12*t285 + t260*t20;
-  const double t474 = t20*(q_qw*t128 + t121*q_qy + t130*q_qx - q_qz*t125) - t12*(q_qz*t80 + t72*q_qx + t101*q_qw - t115*q_qy);
-  const double t475 = t234*t223;
-  const double t476 = t474*t475;
-  const double t477 = t135*t25*(t12*t387 - t20*t285) + 2.0*t25*t474*t224;
-  const double t478 = t12*t226;
-  const double t479 = t26*t476 - t473*t231 - t477*t478;
-  const double t480 = t25*t479;
-  const double t481 = t20*t226;
-  const double t482 = 224.84520000000003*t477*t481 - t473*t246 - t422*t476;
-  const double t483 = t25*t482;
-  const double t484 = 224.84520000000003*t480;
-  const double t485 = -32000.0*t50*t47;
-  const double t486 = t12*(t80*q_qw + t115*q_qx + t72*q_qy - q_qz*t101) + t20*(t125*q_qw + q_qz*t128 + t121*q_qx - t130*q_qy);
-  const double t487 = t486*t475;
-  const double t488 = t20*t293 + 4.0*t12*t297;
-  const double t489 = t25*t486*t224 - t25*(t470 - t470)*t135;
-  const double t490 = t25*(449.69040000000007*t26*t487 + t488*t272 - 899.3808000000001*t489*t478);
-  const double t491 = t20*t247;
-  const double t492 = 2.0*t490;
-  const double t493 = 224.84520000000003*t481;
-  const double t494 = t25*(t489*t493 + t277*t487 + 224.84520000000003*t488*t245);
-  const double t495 = t20*(t121*q_qw - t130*q_qz - t125*q_qx - t128*q_qy) + t12*(q_qz*t72 + t101*q_qy + t115*q_qw - t80*q_qx);
-  const double t496 = t25*t495*t224 - t25*(t309*t48 - t20*t306)*t135;
-  const double t497 = t495*t475;
-  const double t498 = t26*t497;
-  const double t499 = t306*t132 + t309*t49;
-  const double t500 = t25*(t277*t497 + t496*t493 + t499*t282);
-  const double t501 = (t499*t255 + t12*t496*t247 - 224.84520000000003*t498)*t25;
+  const double t470 = -8000.0*t47;
+  const double t471 = -16000.0*t51;
+  const double t472 = t12*t285 + t260*t20;
+  const double t473 = t20*(q_qw*t128 + t121*q_qy + t130*q_qx - q_qz*t125) - t12*(q_qz*t80 + t72*q_qx + t101*q_qw - t115*q_qy);
+  const double t474 = t234*t223;
+  const double t475 = t473*t474;
+  const double t476 = t135*t25*(t12*t387 - t20*t285) + 2.0*t25*t473*t224;
+  const double t477 = t12*t226;
+  const double t478 = t26*t475 - t472*t231 - t476*t477;
+  const double t479 = t25*t478;
+  const double t480 = t20*t226;
+  const double t481 = 224.84520000000003*t476*t480 - t472*t246 - t422*t475;
+  const double t482 = t25*t481;
+  const double t483 = 224.84520000000003*t479;
+  const double t484 = -32000.0*t50*t47;
+  const double t485 = t12*(t80*q_qw + t115*q_qx + t72*q_qy - q_qz*t101) + t20*(t125*q_qw + q_qz*t128 + t121*q_qx - t130*q_qy);
+  const double t486 = t485*t474;
+  const double t487 = t20*t293 + 4.0*t12*t297;
+  const double t488 = t25*t485*t224 - 0.0*t25*t135;
+  const double t489 = t25*(449.69040000000007*t26*t486 + t487*t272 - 899.3808000000001*t488*t477);
+  const double t490 = t20*t247;
+  const double t491 = 2.0*t489;
+  const double t492 = 224.84520000000003*t480;
+  const double t493 = t25*(t488*t492 + t277*t486 + 224.84520000000003*t487*t245);
+  const double t494 = t20*(t121*q_qw - t130*q_qz - t125*q_qx - t128*q_qy) + t12*(q_qz*t72 + t101*q_qy + t115*q_qw - t80*q_qx);
+  const double t495 = t25*t494*t224 - t25*(t309*t48 - t20*t306)*t135;
+  const double t496 = t494*t474;
+  const double t497 = t26*t496;
+  const double t498 = t306*t132 + t309*t49;
+  const double t499 = t25*(t277*t496 + t495*t492 + t498*t282);
+  const double t500 = (t498*t255 + t12*t495*t247 - 224.84520000000003*t497)*t25;
 
 
   jac[0] = 0.0;
@@ -579,32 +578,32 @@ int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u
   jac[49] = t467;
   jac[50] = 0.0;
   jac[51] = t469*t387 - t467*t285;
-  jac[52] = -2.0*(t297*t467 - 224.84520000000003*t468*t470);
+  jac[52] = -2.0*(t297*t467 - 224.84520000000003*t292*t468*t200);
   jac[53] = t469*t311 - 2.0*t306*t467;
   jac[54] = 0.0;
   jac[55] = 0.0;
   jac[56] = -4000.0*t42;
-  jac[57] = t471;
+  jac[57] = t470;
   jac[58] = 0.0;
-  jac[59] = t472;
-  jac[60] = -449.69040000000007*t480;
-  jac[61] = -t483;
-  jac[62] = t471;
-  jac[63] = t483*t285 - t484*t261 - 16000.0*t46*t46*t42;
-  jac[64] = 2.0*(t292*t482*t33 + 224.84520000000003*t292*t479*t26);
-  jac[65] = 0.0603*u_wy + t484*t311 + 2.0*t306*t483 + t485 - 0.12*u_wy;
-  jac[66] = t490;
-  jac[67] = t25*(t488*t282 + t227*t487 + t489*t491);
+  jac[59] = t471;
+  jac[60] = -449.69040000000007*t479;
+  jac[61] = -t482;
+  jac[62] = t470;
+  jac[63] = t482*t285 - t483*t261 - 16000.0*t46*t46*t42;
+  jac[64] = 2.0*(t292*t481*t33 + 224.84520000000003*t292*t478*t26);
+  jac[65] = t483*t311 + 2.0*t306*t482 + t484 - 0.059699999999999996*u_wy;
+  jac[66] = t489;
+  jac[67] = t25*(t487*t282 + t227*t486 + t488*t490);
   jac[68] = 0.0;
-  jac[69] = 0.12*u_wz - t260*t492 - 0.0603*u_wz - t494*t286;
-  jac[70] = -t494*t298 - t490*t293;
-  jac[71] = 0.0603*u_wx - 0.12*u_wx - t494*t435 - t310*t492;
-  jac[72] = -t25*(899.3808000000001*t496*t478 + t499*t232 - 449.69040000000007*t498);
-  jac[73] = t25*(t499*t246 + t496*t491 + t227*t497);
-  jac[74] = t472;
-  jac[75] = 0.12*u_wy + t500*t376 + t485 + t501*t387 - 0.0603*u_wy;
-  jac[76] = -t501*t294 - t500*t298;
-  jac[77] = -t500*t435 - t501*t457 - 64000.0*t50*t50*t42;
+  jac[69] = 0.059699999999999996*u_wz - t260*t491 - t493*t286;
+  jac[70] = -t493*t298 - t489*t293;
+  jac[71] = -t493*t435 - 0.059699999999999996*u_wx - t310*t491;
+  jac[72] = -t25*(899.3808000000001*t495*t477 + t498*t232 - 449.69040000000007*t497);
+  jac[73] = t25*(t498*t246 + t495*t490 + t227*t496);
+  jac[74] = t471;
+  jac[75] = t499*t376 + t484 + 0.059699999999999996*u_wy + t500*t387;
+  jac[76] = -t500*t294 - t499*t298;
+  jac[77] = -t499*t435 - t500*t457 - 64000.0*t50*t50*t42;
 
   for (int i = 0; i < 78; ++i)
     if (!isfinite(jac[i])) return 1;

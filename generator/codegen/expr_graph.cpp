@@ -158,23 +158,73 @@ int ExprGraph::symbol(int id) {
   return make(n);
 }
 
+namespace {
+// Floating-point sums and products depend on the order of their operands; folding in a
+// sorted order keeps the result independent of GiNaC's operand order.
+double ordered_sum(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+double ordered_product(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  double s = 1.0;
+  for (double x : v) s *= x;
+  return s;
+}
+}  // namespace
+
 int ExprGraph::make_add(std::vector<int> args) {
-  // Flatten nested sums and fold numbers.
+  // Flatten nested sums, fold numbers, and collect like terms (c1 x + c2 x = (c1 + c2) x),
+  // which appear once parameters are baked into numbers.
   std::vector<int> flat;
-  double constant = 0.0;
+  std::vector<double> constants;
   for (int a : args) {
     const Node& n = nodes_[a];
     if (n.op == Op::kAdd) {
       for (int b : n.args) {
-        if (nodes_[b].op == Op::kNumber) constant += nodes_[b].value;
+        if (nodes_[b].op == Op::kNumber) constants.push_back(nodes_[b].value);
         else flat.push_back(b);
       }
     } else if (n.op == Op::kNumber) {
-      constant += n.value;
+      constants.push_back(n.value);
     } else {
       flat.push_back(a);
     }
   }
+  {
+    std::unordered_map<int, std::vector<double>> by_magnitude;
+    std::vector<int> order;  // magnitudes in first-seen order; sorted canonically below
+    for (int a : flat) {
+      const Node& n = nodes_[a];
+      int magnitude = a;
+      double coeff = 1.0;
+      if (n.op == Op::kMul) {
+        std::vector<int> rest;
+        std::vector<double> numbers;
+        for (int b : n.args) {
+          if (nodes_[b].op == Op::kNumber) numbers.push_back(nodes_[b].value);
+          else rest.push_back(b);
+        }
+        if (!numbers.empty()) {
+          coeff = ordered_product(numbers);
+          magnitude = rest.size() == 1 ? rest[0] : make_mul(rest);
+        }
+      }
+      auto [it, inserted] = by_magnitude.try_emplace(magnitude);
+      if (inserted) order.push_back(magnitude);
+      it->second.push_back(coeff);
+    }
+    if (order.size() != flat.size()) {
+      flat.clear();
+      for (int m : order) {
+        const double c = ordered_sum(by_magnitude[m]);
+        if (c != 0.0) flat.push_back(c == 1.0 ? m : make_mul({number(c), m}));
+      }
+    }
+  }
+  const double constant = ordered_sum(constants);
   if (constant != 0.0) flat.push_back(number(constant));
   if (flat.empty()) return number(0.0);
   if (flat.size() == 1) return flat[0];
@@ -276,20 +326,21 @@ int ExprGraph::make_function(Function f, std::vector<int> args) {
 
 int ExprGraph::make_mul(std::vector<int> args) {
   std::vector<int> flat;
-  double coeff = 1.0;
+  std::vector<double> numbers;
   for (int a : args) {
     const Node& n = nodes_[a];
     if (n.op == Op::kMul) {
       for (int b : n.args) {
-        if (nodes_[b].op == Op::kNumber) coeff *= nodes_[b].value;
+        if (nodes_[b].op == Op::kNumber) numbers.push_back(nodes_[b].value);
         else flat.push_back(b);
       }
     } else if (n.op == Op::kNumber) {
-      coeff *= n.value;
+      numbers.push_back(n.value);
     } else {
       flat.push_back(a);
     }
   }
+  const double coeff = ordered_product(numbers);
   if (coeff == 0.0) return number(0.0);
   if (coeff != 1.0) flat.push_back(number(coeff));
   if (flat.empty()) return number(1.0);

@@ -65,15 +65,17 @@ KaneEquations KaneMethod::equations() const {
   std::vector<BodyTerms> terms;
   for (const auto& b : bodies_) {
     BodyTerms t;
-    const Vector omega = angular_velocity(*b.frame);
+    const Vector omega(*b.frame, b.omega());
     for (const auto& ur : u) {
       t.v_r.push_back(partial(b.com_velocity, ur));
       t.w_r.push_back(partial(omega, ur));
     }
     t.a_rem = dt_(b.com_velocity, false);
-    // omega is in body components, so its inertial and body-relative derivatives coincide.
+    // Euler's equations in `frame`, which rotates at Omega and in which I is constant:
+    // T* = -(I (d omega/dt)_frame + Omega x I omega). For a body fixed in its frame
+    // Omega = omega and (d omega/dt)_frame is the angular acceleration.
     Vec3 alpha_rem{dt_(omega.c[0], false), dt_(omega.c[1], false), dt_(omega.c[2], false)};
-    t.inertia_torque_rem = b.inertia * alpha_rem + cross(omega.c, b.inertia * omega.c);
+    t.inertia_torque_rem = b.inertia * alpha_rem + cross(b.frame->omega(), b.inertia * omega.c);
     terms.push_back(std::move(t));
   }
 
@@ -104,7 +106,7 @@ KaneEquations KaneMethod::equations() const {
 ex KaneMethod::kinetic_energy() const {
   ex T = 0;
   for (const auto& b : bodies_) {
-    const Vec3& w = b.frame->omega();
+    const Vec3 w = b.omega();
     T += GiNaC::numeric(1, 2) * (b.mass * dot(b.com_velocity, b.com_velocity) + dot(w, b.inertia * w));
   }
   return T;

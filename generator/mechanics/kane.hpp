@@ -32,11 +32,18 @@ class TimeDerivative {
 
 struct RigidBody {
   std::string name;
-  const Frame* frame = nullptr;  // body-fixed frame; inertia is in its components
+  const Frame* frame = nullptr;  // frame in which the inertia is constant; its components
   ex mass;
   Mat3 inertia;                  // about the centre of mass
   Vector com_position;           // from the inertial origin
   Vector com_velocity;           // inertial velocity of the centre of mass
+  // Angular velocity of the body in `frame` components, when the body spins relative to
+  // `frame` about an axis of symmetry (a wheel carried by its frame): then the inertia is
+  // constant in `frame` although `frame` is not fixed in the body, and the wheel angle
+  // never enters the equations. Empty: the body is fixed in `frame`.
+  Vec3 spin_omega;
+  bool spins = false;
+  Vec3 omega() const { return spins ? spin_omega : frame->omega(); }
 };
 
 struct KaneEquations {

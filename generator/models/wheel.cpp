@@ -69,7 +69,13 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
 
   const Vec3 centre(x, y, z);
   const Vec3 v(vx, vy, vz);
-  mech::RigidBody wheel{"wheel", &W, m, Mat3::diagonal(Ixx, Iyy, Ixx), Vector(N, centre), Vector(N, v)};
+  mech::RigidBody wheel;
+  wheel.name = "wheel";
+  wheel.frame = &W;
+  wheel.mass = m;
+  wheel.inertia = Mat3::diagonal(Ixx, Iyy, Ixx);
+  wheel.com_position = Vector(N, centre);
+  wheel.com_velocity = Vector(N, v);
 
   tyre::WheelMotion motion{centre, v, Rnw * Vec3(0, 1, 0), Rnw * omega_w};
   const tyre::TyreContact c = tyre::contact(motion, tp, variant, dt, states);

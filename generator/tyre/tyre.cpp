@@ -16,34 +16,34 @@ const char* variant_name(SlipVariant v) {
   return "?";
 }
 
-TyreParameters declare_parameters(SymbolRegistry& reg, const std::string& pre,
+TyreParameters declare_parameters(SymbolRegistry& reg, const std::string& suf,
                                   const std::string& which, SlipVariant variant,
                                   const TyreDefaults& d, const ex& radius) {
   TyreParameters p;
-  p.radius = radius.is_zero() ? ex(reg.parameter(pre + "r", "m", which + " wheel radius", d.radius))
+  p.radius = radius.is_zero() ? ex(reg.parameter("r" + suf, "m", which + " wheel radius", d.radius))
                               : radius;
-  p.k_vertical = reg.parameter(pre + "kz", "N/m", which + " tyre vertical stiffness", d.k_vertical);
-  p.c_vertical = reg.parameter(pre + "cz", "N*s/m", which + " tyre vertical damping", d.c_vertical);
-  p.C_kappa = reg.parameter(pre + "Ck", "N", which + " longitudinal slip stiffness, constant part", d.C_kappa);
-  p.C_kappa_load = reg.parameter(pre + "Ckn", "-",
+  p.k_vertical = reg.parameter("kz" + suf, "N/m", which + " tyre vertical stiffness", d.k_vertical);
+  p.c_vertical = reg.parameter("cz" + suf, "N*s/m", which + " tyre vertical damping", d.c_vertical);
+  p.C_kappa = reg.parameter("Ck" + suf, "N", which + " longitudinal slip stiffness, constant part", d.C_kappa);
+  p.C_kappa_load = reg.parameter("Ckn" + suf, "-",
                                  which + " longitudinal slip stiffness per unit vertical load", d.C_kappa_load);
-  p.C_alpha = reg.parameter(pre + "Ca", "N/rad", which + " cornering stiffness, constant part", d.C_alpha);
-  p.C_alpha_load = reg.parameter(pre + "Can", "1/rad",
+  p.C_alpha = reg.parameter("Ca" + suf, "N/rad", which + " cornering stiffness, constant part", d.C_alpha);
+  p.C_alpha_load = reg.parameter("Can" + suf, "1/rad",
                                  which + " cornering stiffness per unit vertical load", d.C_alpha_load);
-  p.C_gamma = reg.parameter(pre + "Cg", "N/rad", which + " camber stiffness", d.C_gamma);
+  p.C_gamma = reg.parameter("Cg" + suf, "N/rad", which + " camber stiffness", d.C_gamma);
   if (variant == SlipVariant::kRelaxation) {
-    p.sigma_kappa = reg.parameter(pre + "sk", "m", which + " longitudinal relaxation length", d.sigma_kappa);
-    p.sigma_alpha = reg.parameter(pre + "sa", "m", which + " lateral relaxation length", d.sigma_alpha);
+    p.sigma_kappa = reg.parameter("sk" + suf, "m", which + " longitudinal relaxation length", d.sigma_kappa);
+    p.sigma_alpha = reg.parameter("sa" + suf, "m", which + " lateral relaxation length", d.sigma_alpha);
   } else {
-    p.epsilon = reg.parameter(pre + "eps", "m/s", which + " slip regularisation speed, eq. (18)", d.epsilon);
+    p.epsilon = reg.parameter("eps" + suf, "m/s", which + " slip regularisation speed, eq. (18)", d.epsilon);
   }
   return p;
 }
 
-TyreStates declare_states(SymbolRegistry& reg, const std::string& pre, const std::string& which) {
+TyreStates declare_states(SymbolRegistry& reg, const std::string& suf, const std::string& which) {
   TyreStates s;
-  s.kappa = reg.state(pre + "kappa", "-", which + " longitudinal slip (relaxed)");
-  s.alpha = reg.state(pre + "alpha", "rad", which + " slip angle (relaxed)");
+  s.kappa = reg.state("kappa" + suf, "-", which + " longitudinal slip (relaxed)");
+  s.alpha = reg.state("alpha" + suf, "rad", which + " slip angle (relaxed)");
   return s;
 }
 

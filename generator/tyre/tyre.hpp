@@ -74,9 +74,10 @@ struct TyreDefaults {
   double sigma_alpha = 0.25;
 };
 
-// Declares the parameters `<prefix>r`, `<prefix>kz`, ... of one tyre. The radius may be an
-// existing parameter (the bicycle's rR), then pass it as `radius`.
-TyreParameters declare_parameters(SymbolRegistry& reg, const std::string& prefix,
+// Declares the parameters `r<suffix>`, `kz<suffix>`, `Ca<suffix>`, ... of one tyre (suffix
+// "R" gives kzR, CaR as the benchmark names mR, IRxx). The radius may be an existing
+// parameter (the bicycle's rR), then pass it as `radius`.
+TyreParameters declare_parameters(SymbolRegistry& reg, const std::string& suffix,
                                   const std::string& which, SlipVariant variant,
                                   const TyreDefaults& d, const ex& radius = ex());
 
@@ -84,7 +85,7 @@ TyreParameters declare_parameters(SymbolRegistry& reg, const std::string& prefix
 struct TyreStates {
   ex kappa, alpha;
 };
-TyreStates declare_states(SymbolRegistry& reg, const std::string& prefix, const std::string& which);
+TyreStates declare_states(SymbolRegistry& reg, const std::string& suffix, const std::string& which);
 
 // What the tyre needs from the wheel, all in inertial components.
 struct WheelMotion {

@@ -11,3 +11,9 @@ function(bikedyn_test name)
   bikedyn_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
+
+# ---- Generated kernels and physics (section 5 of issue 2) ----------------------------
+set(BIKEDYN_WHEEL_MODEL_LIBS
+  bikedyn_model_wheel_vcx bikedyn_model_wheel_vax bikedyn_model_wheel_relax bikedyn_model_wheel_vcx_baked)
+
+bikedyn_test(test_jacobians SOURCES test_jacobians.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})

@@ -1,0 +1,147 @@
+// Every generated Jacobian kernel against central finite differences of the kernel it
+// differentiates, at random physically valid states (tests/support/wheel_states.hpp).
+// Step sizes and tolerance: tests/support/finite_differences.hpp.
+#include "support/finite_differences.hpp"
+#include "support/model_kernels.hpp"
+#include "support/wheel_models.hpp"
+#include "support/wheel_states.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+
+namespace bikedyn::test {
+namespace {
+
+constexpr int kStates = 2000;  // per parameter set (defaults, random)
+constexpr int kMaxReported = 30;
+
+// The seed of the random states; BIKEDYN_TEST_SEED overrides it for stress runs.
+std::uint64_t test_seed(std::uint64_t fallback) {
+  const char* s = std::getenv("BIKEDYN_TEST_SEED");
+  return s ? std::strtoull(s, nullptr, 10) : fallback;
+}
+
+template <class Model>
+class JacobianTest : public ::testing::Test {};
+TYPED_TEST_SUITE(JacobianTest, AllWheelModels, ModelNames);
+
+struct Worst {
+  double ratio = 0, relative = 0;
+  long entries = 0;
+};
+
+TYPED_TEST(JacobianTest, MatchCentralDifferencesAtRandomValidStates) {
+  using Model = TypeParam;
+  std::mt19937_64 rng(test_seed(20240601));
+  std::uniform_real_distribution<double> multiplier(-5.0, 5.0);
+  const auto specs = jacobian_specs<Model>();
+  std::map<std::string, Worst> worst;
+  int reported = 0;
+  long failures = 0;
+  // Parameter sets: the defaults (all models), and random ones for models that read p.
+  const int parameter_sets = is_baked<Model>() ? 1 : 2;
+  for (int set = 0; set < parameter_sets; ++set) {
+    for (int k = 0; k < kStates; ++k) {
+      const std::vector<double> p = set == 0 ? default_parameters<Model>() : random_wheel_parameters<Model>(rng);
+      double x[Model::kNq + Model::kNu + Model::kNz];
+      const WheelStateFacts facts = random_wheel_state<Model>(rng, p.data(), x);
+      std::vector<double> a(Model::kNu);
+      for (double& v : a) v = multiplier(rng);
+      const KernelPoint point = point_from_state<Model>(x, p, a);
+      for (const auto& s : specs) {
+        const JacobianCheck c = check_jacobian(s, point);
+        Worst& w = worst[s.kernel];
+        w.ratio = std::max(w.ratio, c.worst_ratio);
+        w.relative = std::max(w.relative, c.worst_relative);
+        w.entries += static_cast<long>(s.row_names.size() * s.columns.size());
+        EXPECT_EQ(c.status, 0) << s.kernel << " or " << s.of << " reported a non-finite output, state " << k;
+        failures += static_cast<long>(c.bad.size());
+        if (!c.bad.empty() && reported < kMaxReported) {
+          ++reported;
+          ADD_FAILURE() << s.kernel << " disagrees with central differences of " << s.of << " at state " << k
+                        << (set ? " (random parameters)" : " (default parameters)") << ", lean "
+                        << facts.lean * 180 / M_PI << " deg, compression " << facts.penetration
+                        << " m:\n"
+                        << c.report();
+        }
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0) << "entries outside tolerance in total";
+  for (const auto& [name, w] : worst) {
+    std::printf("  %-40s worst |err|/tol %.3g, worst relative error of sizeable entries %.3g (%ld entries)\n", name.c_str(),
+                w.ratio, w.relative, w.entries);
+    ::testing::Test::RecordProperty(name + "_worst_ratio", std::to_string(w.ratio));
+  }
+}
+
+// Each Jacobian kernel writes exactly rows x cols entries: the header's sizes (rows from
+// the name tables, columns the variables named after jac_), no more, no fewer. For these
+// models the input Jacobians are empty (no inputs) and must write nothing.
+TYPED_TEST(JacobianTest, WriteExactlyTheirDeclaredSize) {
+  using Model = TypeParam;
+  constexpr double kSentinel = -1.234567890123e-300;
+  constexpr int kGuard = 16;
+  std::mt19937_64 rng(7);
+  const auto p = default_parameters<Model>();
+  double x[Model::kNq + Model::kNu + Model::kNz];
+  random_wheel_state<Model>(rng, p.data(), x);
+  const KernelPoint point = point_from_state<Model>(x, p, std::vector<double>(Model::kNu, 1.0));
+  for (const auto& s : jacobian_specs<Model>()) {
+    const std::size_t n = s.row_names.size() * s.columns.size();
+    std::vector<double> out(n + kGuard, kSentinel);
+    EXPECT_EQ(s.jacobian(point, out.data()), 0) << s.kernel;
+    for (std::size_t i = 0; i < n; ++i) EXPECT_NE(out[i], kSentinel) << s.kernel << " did not write entry " << i;
+    for (std::size_t i = n; i < out.size(); ++i)
+      EXPECT_EQ(out[i], kSentinel) << s.kernel << " wrote past its " << n << " entries, at " << i;
+  }
+  EXPECT_EQ(Model::kNinputs, 0) << "update this test: the input Jacobians are no longer empty";
+}
+
+// The checker itself: an error of 1e-4 relative injected into any sizeable entry (above
+// 1e-3 of its row's largest) of any Jacobian is caught and named by row and column.
+template <class Model>
+int count_caught_injections(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto p = random_wheel_parameters<Model>(rng);
+  double x[Model::kNq + Model::kNu + Model::kNz];
+  random_wheel_state<Model>(rng, p.data(), x);
+  const KernelPoint point = point_from_state<Model>(x, p, std::vector<double>(Model::kNu, 1.0));
+  int tested = 0;
+  for (const auto& spec : jacobian_specs<Model>()) {
+    const int rows = static_cast<int>(spec.row_names.size());
+    std::vector<double> J(spec.row_names.size() * spec.columns.size() + 1);
+    EXPECT_EQ(spec.jacobian(point, J.data()), 0);
+    EXPECT_TRUE(check_jacobian(spec, point).bad.empty()) << spec.kernel;
+    for (int i = 0; i < rows; ++i) {
+      double row_max = 0;
+      for (std::size_t c = 0; c < spec.columns.size(); ++c) row_max = std::max(row_max, std::fabs(J[i + c * rows]));
+      for (std::size_t c = 0; c < spec.columns.size(); ++c) {
+        const std::size_t e = i + c * rows;
+        if (!(std::fabs(J[e]) > 1e-3 * row_max)) continue;
+        ++tested;
+        const JacobianCheck chk = check_jacobian(spec, point, [&](std::vector<double>& j) { j[e] *= 1 + 1e-4; });
+        EXPECT_EQ(chk.bad.size(), 1u) << spec.kernel << " entry " << spec.row_names[i] << "/" << spec.columns[c].name;
+        if (chk.bad.size() != 1) continue;
+        EXPECT_EQ(chk.bad[0].row, spec.row_names[i]);
+        EXPECT_EQ(chk.bad[0].col, spec.columns[c].name);
+      }
+    }
+  }
+  return tested;
+}
+
+TEST(JacobianChecker, CatchesAnInjectedErrorOfOneInTenThousand) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    EXPECT_GT(count_caught_injections<models::WheelVcx>(seed), 50);
+    EXPECT_GT(count_caught_injections<models::WheelRelax>(seed), 50);
+  }
+}
+
+}  // namespace
+}  // namespace bikedyn::test

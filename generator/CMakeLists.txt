@@ -12,6 +12,7 @@ add_library(bikegen_lib STATIC
   tyre/tyre.cpp
   models/models.cpp
   models/wheel.cpp
+  models/bicycle.cpp
 )
 target_include_directories(bikegen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${KAINJOW_MUSTACHE_INCLUDE_DIR})
 target_link_libraries(bikegen_lib PUBLIC PkgConfig::GINAC fmt::fmt)

@@ -4,6 +4,7 @@ add_library(bikedyn_runtime STATIC
   plot.cpp
   parameters.cpp
   bicycle_parameters.cpp
+  tyre_data.cpp
 )
 target_include_directories(bikedyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bikedyn_runtime PUBLIC

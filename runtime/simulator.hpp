@@ -158,6 +158,27 @@ class Simulator {
     return 0;
   }
 
+  // dx'/d(inputs) at (t, x), column-major kN x kNin: [0; M^-1 df/d(inputs); dg/d(inputs)].
+  int input_jacobian(double t, const double* x, double* Bout) {
+    int s = rhs(t, x, xdot_.data());
+    if (s) return s;
+    const double* q = x;
+    const double* u = x + kNq;
+    const double* z = x + kNq + kNu;
+    Eigen::Map<Eigen::Matrix<double, kN, kNin == 0 ? 1 : kNin>> Bm(Bout);
+    if constexpr (kNin > 0) {
+      Eigen::Matrix<double, kNu, kNin> Fin;
+      Eigen::Matrix<double, kNz == 0 ? 1 : kNz, kNin> Gin;
+      s = Model::forcing_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), Fin.data());
+      s = s ? s : Model::relaxation_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), Gin.data());
+      if (s) return fail(s, t, "input Jacobian");
+      Bm.setZero();
+      Bm.template middleRows<kNu>(kNq) = llt_.solve(Fin);
+      if constexpr (kNz > 0) Bm.template bottomRows<kNz>() = Gin;
+    }
+    return 0;
+  }
+
   int outputs(double t, const double* x, double* y) {
     inputs_at(t, x, inputs_.data());
     int s = Model::outputs(t, x, x + kNq, x + kNq + kNu, inputs_.data(), p_.data(), y);

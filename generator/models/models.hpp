@@ -20,5 +20,6 @@ const std::vector<CatalogueEntry>& catalogue();
 ModelDefinition make_wheel_vcx();
 ModelDefinition make_wheel_vax();
 ModelDefinition make_wheel_relax();
+ModelDefinition make_bicycle_relax();
 
 }  // namespace bikegen::models

@@ -1,0 +1,346 @@
+// The Whipple bicycle of the benchmark (Meijaard, Papadopoulos, Ruina, Schwab 2007) with
+// the wheel paper's tyre model at both wheels instead of rolling constraints: the rear
+// frame with rider B is a free body, the front frame H turns on the steer axis, each
+// wheel turns on its axle, and the road acts on the wheels only through the tyres.
+//
+// Axes (inertial N and rear frame B): x forward, y to the left, z up; the road is z = 0.
+// The benchmark's axes are x forward, y right, z down, so a benchmark point (x, y, z) is
+// (x, -y, -z) here and the benchmark's products of inertia IBxz, IHxz change sign. Angles
+// reported as outputs (roll, steer, pitch, yaw) keep the benchmark's signs: roll and
+// steer positive to the right, pitch nose-up, yaw to the right.
+//
+// Coordinates: position of the rear wheel centre (x, y, z), unit quaternion of B
+// (no orientation locks: leaning to the ground and any heading are fine), steer angle
+// delta (the benchmark's), wheel angles thetaR, thetaF. Speeds: velocity of the rear
+// wheel centre and angular velocity of B, both in B's components, steer rate, and the
+// wheel spin rates relative to their frames. The wheels are axisymmetric, so their
+// inertia is written in their carrier frame and the wheel angles never enter the
+// dynamics; position in the plane and heading do not either (flat road).
+#include "core/nonsmooth.hpp"
+
+#include <cmath>
+#include "mechanics/kane.hpp"
+#include "models/models.hpp"
+#include "tyre/tyre.hpp"
+
+namespace bikegen::models {
+
+using GiNaC::ex;
+using mech::Frame;
+using mech::Mat3;
+using mech::Vec3;
+using mech::Vector;
+
+namespace {
+
+// Benchmark bicycle (Meijaard et al. 2007, Table 1).
+struct Benchmark {
+  double w = 1.02, c = 0.08, lambda = 0.31415926535897931, g = 9.81;  // lambda = pi/10
+  double rR = 0.3, mR = 2.0, IRxx = 0.0603, IRyy = 0.12;
+  double xB = 0.3, zB = -0.9, mB = 85.0, IBxx = 9.2, IByy = 11.0, IBzz = 2.8, IBxz = 2.4;
+  double xH = 0.9, zH = -0.7, mH = 4.0, IHxx = 0.05892, IHyy = 0.06, IHzz = 0.00708, IHxz = -0.00756;
+  double rF = 0.35, mF = 3.0, IFxx = 0.1405, IFyy = 0.28;
+  // Static wheel loads of the upright bicycle [N] from the mass distribution.
+  double total_mass() const { return mR + mB + mH + mF; }
+  double front_load() const { return g * (mB * xB + mH * xH + mF * w) / w; }
+  double rear_load() const { return g * total_mass() - front_load(); }
+};
+
+// Real bicycle tyre defaults (README.md, "Tyre parameters", gives the sources):
+// cornering stiffness 11.46 /rad and camber stiffness 0.573 /rad per unit load (Dressel
+// 2013 via the kick-plate model), longitudinal slip stiffness equal to the cornering
+// stiffness (brush model with an isotropic tread), relaxation length 0.25 m (measured
+// 0.2-0.3 m), vertical stiffness 120 kN/m and damping 4000 N s/m (kick-plate model). The
+// stiffnesses are constant (the paper's form), at the static load of each wheel.
+tyre::TyreDefaults bicycle_tyre(double radius, double load) {
+  tyre::TyreDefaults d;
+  d.radius = radius;
+  d.k_vertical = 120e3;
+  d.c_vertical = 4000.0;
+  d.C_alpha = 11.46 * load;
+  d.C_kappa = 11.46 * load;
+  d.C_gamma = 0.573 * load;
+  d.sigma_alpha = 0.25;
+  d.sigma_kappa = 0.25;
+  d.epsilon = 0.01;
+  return d;
+}
+
+Mat3 benchmark_inertia(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
+  // Benchmark axes (x, y, z) -> (x, -y, -z): the xz product keeps its place, flips sign.
+  Mat3 I = Mat3::diagonal(xx, yy, zz);
+  I(0, 2) = -xz;
+  I(2, 0) = -xz;
+  return I;
+}
+
+ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name) {
+  auto reg = std::make_shared<SymbolRegistry>();
+  SymbolRegistry& R = *reg;
+  const Benchmark bm;
+
+  // ---- Coordinates and speeds --------------------------------------------------------
+  const ex x = R.coordinate("x", "m", "rear wheel centre, x");
+  const ex y = R.coordinate("y", "m", "rear wheel centre, y (to the left)");
+  const ex z = R.coordinate("z", "m", "rear wheel centre height", bm.rR);
+  const ex qw = R.coordinate("qw", "-", "rear frame orientation quaternion, scalar part", 1.0);
+  const ex qx = R.coordinate("qx", "-", "rear frame orientation quaternion, x part");
+  const ex qy = R.coordinate("qy", "-", "rear frame orientation quaternion, y part");
+  const ex qz = R.coordinate("qz", "-", "rear frame orientation quaternion, z part");
+  const ex delta = R.coordinate("delta", "rad", "steer angle, positive to the right (benchmark sign)");
+  const ex thetaR = R.coordinate("thetaR", "rad", "rear wheel angle relative to the rear frame");
+  const ex thetaF = R.coordinate("thetaF", "rad", "front wheel angle relative to the front frame");
+  const ex vx = R.speed("vx", "m/s", "rear wheel centre velocity along the rear frame's x axis");
+  const ex vy = R.speed("vy", "m/s", "rear wheel centre velocity along the rear frame's y axis");
+  const ex vz = R.speed("vz", "m/s", "rear wheel centre velocity along the rear frame's z axis");
+  const ex wx = R.speed("wx", "rad/s", "rear frame angular velocity about its x axis");
+  const ex wy = R.speed("wy", "rad/s", "rear frame angular velocity about its y axis");
+  const ex wz = R.speed("wz", "rad/s", "rear frame angular velocity about its z axis");
+  const ex delta_rate = R.speed("delta_rate", "rad/s", "steer rate");
+  const ex omegaR = R.speed("omegaR", "rad/s", "rear wheel spin rate relative to the rear frame");
+  const ex omegaF = R.speed("omegaF", "rad/s", "front wheel spin rate relative to the front frame");
+
+  tyre::TyreStates stR, stF;
+  if (variant == tyre::SlipVariant::kRelaxation) {
+    stR = tyre::declare_states(R, "R", "rear tyre");
+    stF = tyre::declare_states(R, "F", "front tyre");
+  }
+
+  // ---- Inputs --------------------------------------------------------------------------
+  const ex T_steer = R.input("T_steer", "N*m", "steer torque on the front frame, positive steering right");
+  const ex F_saddle = R.input("F_saddle", "N", "lateral force at the saddle point, positive to the right");
+  const ex T_drive = R.input("T_drive", "N*m", "drive torque on the rear wheel, positive forward");
+
+  // ---- Parameters: the benchmark's 25 and g, under its names ---------------------------
+  const ex w = R.parameter("w", "m", "wheelbase", bm.w);
+  const ex c = R.parameter("c", "m", "trail", bm.c);
+  const ex lambda = R.parameter("lambda", "rad", "steer axis tilt from vertical", bm.lambda);
+  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", bm.g);
+  const ex rR = R.parameter("rR", "m", "rear wheel radius", bm.rR);
+  const ex mR = R.parameter("mR", "kg", "rear wheel mass", bm.mR);
+  const ex IRxx = R.parameter("IRxx", "kg*m^2", "rear wheel diametral inertia", bm.IRxx);
+  const ex IRyy = R.parameter("IRyy", "kg*m^2", "rear wheel polar inertia", bm.IRyy);
+  const ex xB = R.parameter("xB", "m", "rear frame centre of mass, x (benchmark axes)", bm.xB);
+  const ex zB = R.parameter("zB", "m", "rear frame centre of mass, z (benchmark axes, negative up)", bm.zB);
+  const ex mB = R.parameter("mB", "kg", "rear frame and rider mass", bm.mB);
+  const ex IBxx = R.parameter("IBxx", "kg*m^2", "rear frame inertia xx (benchmark axes)", bm.IBxx);
+  const ex IByy = R.parameter("IByy", "kg*m^2", "rear frame inertia yy", bm.IByy);
+  const ex IBzz = R.parameter("IBzz", "kg*m^2", "rear frame inertia zz", bm.IBzz);
+  const ex IBxz = R.parameter("IBxz", "kg*m^2", "rear frame inertia xz (benchmark axes)", bm.IBxz);
+  const ex xH = R.parameter("xH", "m", "front frame centre of mass, x (benchmark axes)", bm.xH);
+  const ex zH = R.parameter("zH", "m", "front frame centre of mass, z (benchmark axes)", bm.zH);
+  const ex mH = R.parameter("mH", "kg", "front frame mass", bm.mH);
+  const ex IHxx = R.parameter("IHxx", "kg*m^2", "front frame inertia xx (benchmark axes)", bm.IHxx);
+  const ex IHyy = R.parameter("IHyy", "kg*m^2", "front frame inertia yy", bm.IHyy);
+  const ex IHzz = R.parameter("IHzz", "kg*m^2", "front frame inertia zz", bm.IHzz);
+  const ex IHxz = R.parameter("IHxz", "kg*m^2", "front frame inertia xz (benchmark axes)", bm.IHxz);
+  const ex rF = R.parameter("rF", "m", "front wheel radius", bm.rF);
+  const ex mF = R.parameter("mF", "kg", "front wheel mass", bm.mF);
+  const ex IFxx = R.parameter("IFxx", "kg*m^2", "front wheel diametral inertia", bm.IFxx);
+  const ex IFyy = R.parameter("IFyy", "kg*m^2", "front wheel polar inertia", bm.IFyy);
+  const tyre::TyreParameters tR =
+      tyre::declare_parameters(R, "R", "rear", variant, bicycle_tyre(bm.rR, bm.rear_load()), rR);
+  const tyre::TyreParameters tF =
+      tyre::declare_parameters(R, "F", "front", variant, bicycle_tyre(bm.rF, bm.front_load()), rF);
+  const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", bm.xB);
+  const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", bm.zB);
+  const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", bm.xB);
+  const ex zP = R.parameter("zP", "m", "rider-head point for motion cueing, z (benchmark axes)", bm.zB - 0.7);
+
+  // ---- Kinematics ------------------------------------------------------------------------
+  const Vec3 omega_B(wx, wy, wz);
+  const Mat3 R_NB = mech::quaternion_rotation(qw, qx, qy, qz);
+  const Vec3 v_B(vx, vy, vz);
+  const auto qrate = mech::quaternion_rate(qw, qx, qy, qz, omega_B);
+  const Vec3 centre_rate = R_NB * v_B;
+  std::vector<ex> qdot{centre_rate[0], centre_rate[1], centre_rate[2], qrate[0], qrate[1],
+                       qrate[2], qrate[3], delta_rate, omegaR, omegaF};
+  mech::TimeDerivative dt(R, qdot);
+
+  Frame N("N");
+  Frame B("B", N, R_NB, omega_B);
+  // A: fixed in B with its z axis up along the steer axis; H turns about it. Positive
+  // delta steers right, a negative rotation about the upward axis.
+  Frame A("A", B, mech::rotation_y(-lambda), Vec3());
+  Frame H("H", A, mech::rotation_z(-delta), Vec3(0, 0, -delta_rate));
+  const Mat3 R_BA = mech::rotation_y(-lambda);
+  auto in_A = [&](const Vec3& v_in_B) { return mech::transpose(R_BA) * v_in_B; };
+
+  // Points, relative to the rear wheel centre, in B (benchmark point (x, 0, z) is
+  // (x, 0, -z) here, and the rear wheel centre is at height rR in the reference pose).
+  const Vec3 r_Bcom(xB, 0, -zB - rR);
+  const Vec3 r_axis(w + c, 0, -rR);  // where the steer axis meets the road, reference pose
+  const Vec3 r_saddle(xS, 0, -zS - rR);
+  const Vec3 r_head(xP, 0, -zP - rR);
+  // From the steer-axis point, fixed in H (H = A in the reference pose).
+  const Vec3 r_axis_Hcom = in_A(Vec3(xH - w - c, 0, -zH));
+  const Vec3 r_axis_F = in_A(Vec3(-c, 0, rF));
+
+  const Vector v_R(B, v_B);
+  const Vector w_B = mech::angular_velocity(B);
+  const Vector w_H = mech::angular_velocity(H);
+  auto point_velocity = [&](const Vec3& r_in_B) { return v_R + mech::cross(w_B, Vector(B, r_in_B)); };
+  const Vector v_axis = point_velocity(r_axis);
+  const Vector v_Bcom = point_velocity(r_Bcom);
+  const Vector v_Hcom = v_axis + mech::cross(w_H, Vector(H, r_axis_Hcom));
+  const Vector v_F = v_axis + mech::cross(w_H, Vector(H, r_axis_F));
+  const Vector v_saddle = point_velocity(r_saddle);
+
+  const Vec3 O_R(x, y, z);
+  auto position = [&](const Vector& from_rear_centre) { return O_R + mech::express(from_rear_centre, N).c; };
+  const Vec3 p_Bcom = position(Vector(B, r_Bcom));
+  const Vec3 p_F = position(Vector(B, r_axis) + Vector(H, r_axis_F));
+  const Vec3 p_Hcom = position(Vector(B, r_axis) + Vector(H, r_axis_Hcom));
+
+  // ---- Bodies ----------------------------------------------------------------------------
+  auto body = [&](const char* nm, const Frame& f, const ex& m, const Mat3& I, const Vec3& pos,
+                  const Vector& vel) {
+    mech::RigidBody b;
+    b.name = nm;
+    b.frame = &f;
+    b.mass = m;
+    b.inertia = I;
+    b.com_position = Vector(N, pos);
+    b.com_velocity = vel;
+    return b;
+  };
+  mech::RigidBody rear_frame = body("B", B, mB, benchmark_inertia(IBxx, IByy, IBzz, IBxz), p_Bcom, v_Bcom);
+  mech::RigidBody rear_wheel = body("R", B, mR, Mat3::diagonal(IRxx, IRyy, IRxx), O_R, v_R);
+  rear_wheel.spins = true;
+  rear_wheel.spin_omega = omega_B + Vec3(0, omegaR, 0);
+  const Mat3 I_H_in_B = benchmark_inertia(IHxx, IHyy, IHzz, IHxz);
+  mech::RigidBody front_frame = body("H", H, mH, mech::transpose(R_BA) * I_H_in_B * R_BA, p_Hcom, v_Hcom);
+  mech::RigidBody front_wheel = body("F", H, mF, Mat3::diagonal(IFxx, IFyy, IFxx), p_F, v_F);
+  front_wheel.spins = true;
+  front_wheel.spin_omega = H.omega() + Vec3(0, omegaF, 0);
+
+  // ---- Tyres -----------------------------------------------------------------------------
+  const tyre::WheelMotion motion_R{O_R, mech::express(v_R, N).c, R_NB * Vec3(0, 1, 0),
+                                   mech::express(Vector(B, rear_wheel.spin_omega), N).c};
+  const tyre::WheelMotion motion_F{p_F, mech::express(v_F, N).c,
+                                   mech::express(Vector(H, Vec3(0, 1, 0)), N).c,
+                                   mech::express(Vector(H, front_wheel.spin_omega), N).c};
+  const tyre::TyreContact cR = tyre::contact(motion_R, tR, variant, dt, stR);
+  const tyre::TyreContact cF = tyre::contact(motion_F, tF, variant, dt, stF);
+
+  // ---- Kane's equations ----------------------------------------------------------------
+  mech::KaneMethod kane(R, dt);
+  for (const auto* b : {&rear_frame, &rear_wheel, &front_frame, &front_wheel}) {
+    kane.add_body(*b);
+    kane.add_force(b->com_velocity, Vector(N, Vec3(0, 0, -b->mass * g)));
+  }
+  kane.add_force(Vector(N, cR.v_s), Vector(N, cR.force));
+  kane.add_force(Vector(N, cF.v_s), Vector(N, cF.force));
+  kane.add_force(v_saddle, Vector(B, Vec3(0, -F_saddle, 0)));
+  // Steer torque: on H about the downward steer axis (positive delta), reaction on B.
+  kane.add_torque(w_H, Vector(H, Vec3(0, 0, -T_steer)));
+  kane.add_torque(w_B, Vector(H, Vec3(0, 0, T_steer)));
+  // Drive torque: on the rear wheel about its axle, reaction on B.
+  kane.add_torque(Vector(B, rear_wheel.spin_omega), Vector(B, Vec3(0, T_drive, 0)));
+  kane.add_torque(w_B, Vector(B, Vec3(0, -T_drive, 0)));
+  const mech::KaneEquations eq = kane.equations();
+
+  ModelDefinition def;
+  def.name = name;
+  def.title = std::string("Whipple benchmark bicycle with tyres at both wheels, ") + tyre::variant_name(variant);
+  def.description =
+      "The four-body Whipple bicycle of the benchmark (Meijaard et al. 2007) without rolling "
+      "constraints: a free rear frame with rider, a front frame on the tilted steer axis, two "
+      "knife-edge wheels, and the wheel paper's linear tyre model at both contacts. Axes x "
+      "forward, y left, z up; parameters under the benchmark's names and axes.";
+  def.source_file = "generator/models/bicycle.cpp";
+  def.symbols = reg;
+  for (const auto& row : eq.mass_matrix) def.mass_matrix.insert(def.mass_matrix.end(), row.begin(), row.end());
+  def.forcing = eq.forcing;
+  def.coordinate_rates = qdot;
+  for (const auto& e : cR.state_rates) def.state_rates.push_back(e);
+  for (const auto& e : cF.state_rates) def.state_rates.push_back(e);
+  def.quaternions = {3};
+  def.notes = {
+      "Benchmark axes are x forward, y right, z down; a benchmark point (x, y, z) is (x, -y, -z) "
+      "here. Outputs roll, steer, pitch and yaw keep the benchmark's signs.",
+      "The quaternion is assumed to have unit norm; the runtime keeps it on the unit sphere.",
+  };
+
+  // ---- Outputs ------------------------------------------------------------------------------
+  // Orientation of B as yaw psi (about z up), roll phi, pitch theta: R_NB = Rz Rx Ry.
+  const ex R20 = R_NB(2, 0), R21 = R_NB(2, 1), R22 = R_NB(2, 2), R01 = R_NB(0, 1), R11 = R_NB(1, 1);
+  const ex roll = atan2(R21, sqrt(R20 * R20 + R22 * R22));
+  const ex pitch_up = atan2(R20, R22);   // benchmark sign: nose up
+  const ex yaw_right = atan2(R01, R11);  // benchmark sign: to the right
+  const Vec3 heading_dir(R_NB(0, 0), R_NB(1, 0), 0);
+  const ex forward_speed = mech::dot(centre_rate, heading_dir) / sqrt(mech::dot(heading_dir, heading_dir));
+
+  ex potential = 0;
+  for (const auto* b : {&rear_frame, &rear_wheel, &front_frame, &front_wheel})
+    potential += b->mass * g * b->com_position.c[2];
+  const ex kinetic = kane.kinetic_energy();
+  const ex springs = cR.spring_energy + cF.spring_energy;
+
+  def.outputs = {
+      {"roll", "rad", "roll (lean) angle of the rear frame, positive to the right", roll},
+      {"steer", "rad", "steer angle, positive to the right", delta},
+      {"yaw", "rad", "heading of the rear frame, positive to the right", yaw_right},
+      {"pitch", "rad", "pitch of the rear frame, nose up positive", pitch_up},
+      {"roll_rate", "rad/s", "d(roll)/dt", dt(roll)},
+      {"steer_rate", "rad/s", "d(steer)/dt", delta_rate},
+      {"yaw_rate", "rad/s", "d(yaw)/dt", dt(yaw_right)},
+      {"forward_speed", "m/s", "rear wheel centre speed along the heading", forward_speed},
+  };
+  auto tyre_outputs = [&](const tyre::TyreContact& cc, const std::string& s, const std::string& which) {
+    def.outputs.push_back({"Fx" + s, "N", which + " longitudinal tyre force", cc.Fx});
+    def.outputs.push_back({"Fy" + s, "N", which + " lateral tyre force", cc.Fy});
+    def.outputs.push_back({"Fz" + s, "N", which + " normal load", cc.Fz});
+    def.outputs.push_back({"kappa" + s, "-", which + " longitudinal slip", cc.kappa});
+    def.outputs.push_back({"alpha" + s, "rad", which + " slip angle", cc.alpha});
+    def.outputs.push_back({"v_cx" + s, "m/s", which + " contact-point propagation speed", cc.v_cx});
+    def.outputs.push_back({"v_sx" + s, "m/s", which + " longitudinal slip velocity", cc.v_sx});
+    def.outputs.push_back({"v_sy" + s, "m/s", which + " lateral slip velocity", cc.v_sy});
+    def.outputs.push_back({"camber" + s, "rad", which + " camber angle", cc.camber});
+    def.outputs.push_back({"sin_theta" + s, "-", which + " wheel |n x e_s| (0: lying flat)", cc.sin_theta});
+    def.outputs.push_back({"height" + s, "m", which + " contact point height above the road", cc.height});
+    def.outputs.push_back({"x_contact" + s, "m", which + " contact point, x", (s == "R" ? O_R : p_F)[0] + cc.r[0]});
+    def.outputs.push_back({"y_contact" + s, "m", which + " contact point, y", (s == "R" ? O_R : p_F)[1] + cc.r[1]});
+  };
+  tyre_outputs(cR, "R", "rear");
+  tyre_outputs(cF, "F", "front");
+  def.outputs.push_back({"kinetic_energy", "J", "kinetic energy", kinetic});
+  def.outputs.push_back({"potential_energy", "J", "gravitational potential energy", potential});
+  def.outputs.push_back({"spring_energy", "J", "energy in the tyres' springs", springs});
+  def.outputs.push_back({"energy", "J", "total energy: kinetic + gravity + tyre springs", kinetic + potential + springs});
+
+  // Motion cueing: acceleration, specific force and angular velocity/acceleration of the
+  // rear frame at the rider-head point, in B's components, for given accelerations u' = a.
+  {
+    const Vector v_head = point_velocity(r_head);
+    const Vector acc = dt(v_head, true);
+    GiNaC::exmap to_a;
+    const auto a = R.auxiliary(static_cast<int>(R.size(SymbolKind::kSpeed)));
+    for (std::size_t i = 0; i < a.size(); ++i) to_a[R.speed_rate(static_cast<int>(i))] = a[i];
+    const Vec3 gravity_B = mech::transpose(R_NB) * Vec3(0, 0, -g);
+    const Vec3 accel = subs(acc.c, to_a);
+    const Vec3 alpha = subs(Vec3(dt(wx), dt(wy), dt(wz)), to_a);
+    codegen::KernelArray arr;
+    arr.name = "head";
+    arr.description = "head-point motion";
+    arr.rows = 12;
+    arr.entries = {accel[0], accel[1], accel[2],
+                   accel[0] - gravity_B[0], accel[1] - gravity_B[1], accel[2] - gravity_B[2],
+                   wx, wy, wz, alpha[0], alpha[1], alpha[2]};
+    arr.row_names = {"ax", "ay", "az", "fx", "fy", "fz", "wx", "wy", "wz", "alphax", "alphay", "alphaz"};
+    def.extra_kernels.push_back(
+        {"head_motion",
+         "Rider-head point motion in rear-frame axes (x forward, y left, z up) for accelerations "
+         "u' = a: acceleration [m/s^2] (0-2), specific force = acceleration - gravity (3-5), "
+         "angular velocity [rad/s] (6-8), angular acceleration [rad/s^2] (9-11).",
+         {arr},
+         true});
+  }
+  return def;
+}
+
+}  // namespace
+
+ModelDefinition make_bicycle_relax() { return make_bicycle(tyre::SlipVariant::kRelaxation, "bicycle_relax"); }
+
+}  // namespace bikegen::models

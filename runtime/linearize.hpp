@@ -1,0 +1,120 @@
+// Exact linearisation of a generated model about a state, from its Jacobian kernels (no
+// finite differences), on coordinates where every direction is a true degree of freedom:
+// each unit quaternion (4 numbers, 3 freedoms) is replaced by a small rotation about the
+// inertial axes, rot_x, rot_y, rot_z, and coordinates the dynamics do not depend on
+// (position in the plane, heading, wheel angles) can be dropped, so that no spurious
+// zero eigenvalues remain.
+#pragma once
+
+#include "model_info.hpp"
+#include "simulator.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bikedyn {
+
+struct LinearModel {
+  Eigen::MatrixXd A;  // x' = A x + B w, x in the reduced coordinates below
+  Eigen::MatrixXd B;
+  std::vector<std::string> states, inputs;
+  // Largest |entry| of A's columns that were dropped (must be ~0 for a coordinate the
+  // dynamics truly do not depend on); reported so that a wrong drop cannot go unseen.
+  double dropped_column_norm = 0.0;
+  int index(const std::string& name) const {
+    for (std::size_t i = 0; i < states.size(); ++i)
+      if (states[i] == name) return static_cast<int>(i);
+    throw std::invalid_argument("linear model has no state '" + name + "'");
+  }
+};
+
+// Tangent map of a unit quaternion q = (w, x, y, z) for a small rotation theta about the
+// inertial axes, q(theta) = exp(theta/2) (x) q: dq = E theta (4x3) and theta = P dq (3x4).
+inline Eigen::Matrix<double, 4, 3> quaternion_tangent(const double* q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  Eigen::Matrix<double, 4, 3> E;
+  // (0, t) (x) (w, v) = (-t.v, w t + t x v), halved.
+  E << -x, -y, -z,
+        w,  z, -y,
+       -z,  w,  x,
+        y, -x,  w;
+  return 0.5 * E;
+}
+
+// Linearises at (t, x) with inputs at their current values. `drop` names coordinates of
+// the reduced state to remove (e.g. "x", "y", "rot_z", "thetaR"); their rows are
+// removed and their columns must vanish.
+template <class Model>
+LinearModel linearize(Simulator<Model>& sim, double t, const typename Simulator<Model>::State& x,
+                      const std::vector<std::string>& drop = {}) {
+  using Sim = Simulator<Model>;
+  constexpr int kN = Sim::kN;
+  typename Sim::Jacobian J;
+  if (sim.jacobian(t, x.data(), J.data()) != 0)
+    throw std::runtime_error(std::string("linearize: Jacobian failed: ") + sim.last_error());
+  Eigen::MatrixXd Bfull = Eigen::MatrixXd::Zero(kN, Model::kNinputs);
+  if (Model::kNinputs > 0) {
+    Eigen::Matrix<double, kN, Model::kNinputs == 0 ? 1 : Model::kNinputs> Bm;
+    if (sim.input_jacobian(t, x.data(), Bm.data()) != 0)
+      throw std::runtime_error(std::string("linearize: input Jacobian failed: ") + sim.last_error());
+    Bfull = Bm.leftCols(Model::kNinputs);
+  }
+
+  // Full names and the maps between full (kN) and tangent (kN - nquat) coordinates.
+  const auto full_names = ModelInfo<Model>::state_names();
+  const int nt = kN - Model::kNquaternions;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(kN, nt);  // full = T tangent
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(nt, kN);  // tangent = P full
+  std::vector<std::string> names;
+  int col = 0;
+  for (int i = 0; i < kN;) {
+    const bool quat = std::find(Model::kQuaternions.begin(), Model::kQuaternions.end(), i) !=
+                      Model::kQuaternions.end();
+    if (quat) {
+      const auto E = quaternion_tangent(x.data() + i);
+      T.block(i, col, 4, 3) = E;
+      // For a unit quaternion E^T E = I/4, so P = 4 E^T inverts E on the tangent space.
+      P.block(col, i, 3, 4) = 4.0 * E.transpose();
+      const std::string suffix = Model::kNquaternions > 1 ? "_" + full_names[i] : "";
+      for (const char* a : {"rot_x", "rot_y", "rot_z"}) names.push_back(a + suffix);
+      i += 4;
+      col += 3;
+    } else {
+      T(i, col) = 1.0;
+      P(col, i) = 1.0;
+      names.push_back(full_names[i]);
+      ++i;
+      ++col;
+    }
+  }
+  const Eigen::MatrixXd At = P * J * T;
+  const Eigen::MatrixXd Bt = P * Bfull;
+
+  std::vector<int> keep, dropped;
+  LinearModel lm;
+  for (int i = 0; i < nt; ++i)
+    (std::find(drop.begin(), drop.end(), names[i]) != drop.end() ? dropped : keep).push_back(i);
+  // A dropped coordinate must not influence any kept rate.
+  for (int c : dropped)
+    for (int r : keep) lm.dropped_column_norm = std::max(lm.dropped_column_norm, std::fabs(At(r, c)));
+  for (const auto& d : drop)
+    if (std::find(names.begin(), names.end(), d) == names.end())
+      throw std::invalid_argument("linearize: no coordinate '" + d + "' to drop");
+  const int n = static_cast<int>(keep.size());
+  lm.A.resize(n, n);
+  lm.B.resize(n, Model::kNinputs);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) lm.A(r, c) = At(keep[r], keep[c]);
+    for (int c = 0; c < Model::kNinputs; ++c) lm.B(r, c) = Bt(keep[r], c);
+    lm.states.push_back(names[keep[r]]);
+  }
+  lm.inputs = table_names(Model::inputs_names());
+  return lm;
+}
+
+}  // namespace bikedyn

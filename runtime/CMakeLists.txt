@@ -18,6 +18,7 @@ foreach(m ${BIKEDYN_MODELS})
   target_link_libraries(bikedyn_models INTERFACE bikedyn_model_${m})
 endforeach()
 
-add_executable(bikesim cli/bikesim.cpp cli/wheel_commands.cpp)
+add_executable(bikesim cli/bikesim.cpp cli/wheel_commands.cpp cli/bicycle_commands.cpp)
 target_link_libraries(bikesim PRIVATE bikedyn_runtime bikedyn_models CLI11::CLI11)
 bikedyn_warnings(bikesim)
+target_compile_definitions(bikesim PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

@@ -42,14 +42,18 @@ CsvTable read_csv(const std::string& path) {
   if (!in) throw std::runtime_error("cannot read " + path);
   CsvTable t;
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file");
+  int row = 0;
+  // Lines starting with '#' before the header are comments.
+  do {
+    ++row;
+    if (!std::getline(in, line)) throw std::runtime_error(path + ": no header line");
+  } while (!line.empty() && line[0] == '#');
   {
     std::stringstream s(line);
     std::string cell;
     while (std::getline(s, cell, ',')) t.header.push_back(cell);
   }
   t.columns.resize(t.header.size());
-  int row = 1;
   while (std::getline(in, line)) {
     ++row;
     if (line.empty()) continue;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -41,6 +42,13 @@ struct SolverStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, fd_rhs_evals = 0, error_test_fails = 0,
        newton_iters = 0, newton_conv_fails = 0, projections = 0, root_evals = 0;
   double last_step = 0.0;
+  // Adds the counts of an earlier segment (the last step stays this one's).
+  SolverStats& operator+=(const SolverStats& o) {
+    steps += o.steps; rhs_evals += o.rhs_evals; jac_evals += o.jac_evals; fd_rhs_evals += o.fd_rhs_evals;
+    error_test_fails += o.error_test_fails; newton_iters += o.newton_iters;
+    newton_conv_fails += o.newton_conv_fails; projections += o.projections; root_evals += o.root_evals;
+    return *this;
+  }
 };
 
 enum class StopKind { kEndTime, kCondition, kSolverFailure };
@@ -264,8 +272,11 @@ class Simulator {
   }
 
   // Runs from x0 at t0 to t_end, sampling every dt_out, stopping early at a stop
-  // condition or a failure; whatever was computed is kept in the result.
-  SimulationResult run(const State& x0, double t0, double t_end, double dt_out) {
+  // condition or a failure; whatever was computed is kept in the result. `breakpoints`
+  // are times where the inputs jump (pulse edges): the solver stops exactly there and
+  // restarts its history, so that no step straddles a discontinuity or steps over a pulse.
+  SimulationResult run(const State& x0, double t0, double t_end, double dt_out,
+                       std::vector<double> breakpoints = {}) {
     if (!(dt_out > 0.0) || !(t_end > t0)) throw std::invalid_argument("run: need t_end > t0 and dt_out > 0");
     SimulationResult r;
     r.n_state = kN;
@@ -276,11 +287,29 @@ class Simulator {
     r.t.reserve(n_samples);
     r.x.reserve(n_samples * kN);
     r.y.reserve(n_samples * kNout);
-    prepare(x0, t0, t_end);
+    std::sort(breakpoints.begin(), breakpoints.end());
+    breakpoints.erase(std::remove_if(breakpoints.begin(), breakpoints.end(),
+                                     [&](double b) { return !(b > t0 && b < t_end); }),
+                      breakpoints.end());
+    std::size_t next_break = 0;
+    SolverStats before;  // statistics of the segments before the last restart
+    prepare(x0, t0, breakpoints.empty() ? t_end : breakpoints[0]);
     record(r, t0, y_.data());
     for (long k = 1;; ++k) {
       const double t_out = std::min(t0 + static_cast<double>(k) * dt_out, t_end);
-      const int flag = advance(t_out);
+      int flag = CV_SUCCESS;
+      while (next_break < breakpoints.size() && breakpoints[next_break] <= t_out) {
+        flag = advance(breakpoints[next_break]);
+        if (flag < 0 || flag == CV_ROOT_RETURN) break;
+        // Restart at the discontinuity, keeping the statistics so far.
+        const SolverStats seg = stats();
+        before += seg;
+        ++next_break;
+        const double stop = next_break < breakpoints.size() ? breakpoints[next_break] : t_end;
+        check_flag(CVodeReInit(cv_.get(), t_, y_), "CVodeReInit");
+        check_flag(CVodeSetStopTime(cv_.get(), stop), "CVodeSetStopTime");
+      }
+      if (flag >= 0 && flag != CV_ROOT_RETURN && t_ < t_out) flag = advance(t_out);
       if (flag < 0) {
         r.stop = StopKind::kSolverFailure;
         r.message = std::string("CVODE stopped (") + CVodeGetReturnFlagName(flag) + ") at t = " +
@@ -307,6 +336,7 @@ class Simulator {
     }
     r.t_stop = t_;
     r.stats = stats();
+    r.stats += before;
     return r;
   }
 

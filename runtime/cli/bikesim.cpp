@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   simulate->require_subcommand(1);
   std::vector<std::pair<CLI::App*, bikedyn::cli::Action>> actions;
   bikedyn::cli::add_wheel_commands(*simulate, actions);
+  bikedyn::cli::add_bicycle_commands(app, *simulate, actions);
   CLI11_PARSE(app, argc, argv);
   try {
     for (auto& [cmd, action] : actions)

@@ -1,0 +1,375 @@
+// bikesim simulate bicycle and bikesim eig: time responses and eigenvalues against speed
+// of the Whipple bicycle with tyres.
+#include "bicycle_modes.hpp"
+#include "bicycle_scenarios.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+#include "plot.hpp"
+
+#include "bicycle_relax.hpp"
+
+#include <chrono>
+#include <memory>
+
+namespace bikedyn::cli {
+
+namespace {
+
+using Bike = models::BicycleRelax;
+using BikeSim = Simulator<Bike>;
+
+struct BicycleSource {
+  std::string bicycle_file, tyre_file;
+  double stiffness = 1.0;
+  std::vector<std::string> params;
+
+  BicycleParameters bicycle() const {
+    return bicycle_file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(bicycle_file);
+  }
+  std::string bicycle_name() const { return bicycle_file.empty() ? "benchmark bicycle" : bicycle_file; }
+  BicycleTyres tyres() const {
+    BicycleTyres t = tyre_file.empty() ? default_tyres() : read_tyre_file(tyre_file);
+    if (stiffness != 1.0) t = stiffened(t, stiffness);
+    return t;
+  }
+  BikeSim::Params parameters() const {
+    BikeSim::Params p = bicycle_model_parameters<Bike>(bicycle(), tyres());
+    apply_overrides<Bike>("", params, p.data());
+    return p;
+  }
+  void add_options(CLI::App* c) {
+    c->add_option("--bicycle", bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
+        ->check(CLI::ExistingFile);
+    c->add_option("--tyres", tyre_file, "tyre data file (default: data/tyres/bicycle_default.txt values)")
+        ->check(CLI::ExistingFile);
+    c->add_option("--stiffness", stiffness,
+                  "scale tyre stiffnesses by this factor and relaxation lengths by its inverse (towards no slip)")
+        ->capture_default_str();
+    c->add_option("-p,--param", params, "override a model parameter: name=value (repeatable)");
+  }
+};
+
+// ---- simulate bicycle ------------------------------------------------------------------
+
+struct SimulateOptions {
+  BicycleSource src;
+  std::string preset = "saddle-4.0";
+  double speed = -1;
+  std::vector<std::string> pulses;
+  double t_end = -1;
+  std::string out = "out";
+  bool plot = true;
+};
+
+InputPulse parse_pulse(const std::string& s) {
+  // input:amplitude:start:duration
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == ':') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  if (parts.size() != 4) throw std::invalid_argument("--pulse expects input:amplitude:start:duration, got '" + s + "'");
+  InputPulse p;
+  p.input = parts[0];
+  ModelInfo<Bike>::input(p.input);  // validates the name
+  try {
+    p.amplitude = std::stod(parts[1]);
+    p.start = std::stod(parts[2]);
+    p.duration = std::stod(parts[3]);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--pulse '" + s + "': amplitude, start and duration must be numbers");
+  }
+  if (!(p.duration > 0)) throw std::invalid_argument("--pulse '" + s + "': duration must be positive");
+  return p;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  BicycleScenario sc;
+  bool found = false;
+  for (const auto& p : bicycle_presets())
+    if (p.name == o.preset) {
+      sc = p;
+      found = true;
+    }
+  if (!found) throw std::invalid_argument("unknown preset '" + o.preset + "'");
+  if (o.speed > 0) sc.speed = o.speed;
+  if (o.t_end > 0) sc.t_end = o.t_end;
+  if (!o.pulses.empty()) {
+    sc.pulses.clear();
+    for (const auto& s : o.pulses) sc.pulses.push_back(parse_pulse(s));
+  }
+  SolverOptions so;
+  so.rtol = 1e-8;
+  so.atol = 1e-10;
+  BikeSim sim(o.src.parameters(), so);
+  std::cout << fmt::format("Bicycle with tyres ({}), {} at {} m/s\n", o.src.bicycle_name(), sc.description, sc.speed);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto run = run_scenario(sim, sc);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SimulationResult& r = run.result;
+  std::cout << fmt::format("  start: upright steady state, residual {:.2e}, pitch {:.3e} rad\n", run.start.residual,
+                           run.start.pitch);
+  std::cout << fmt::format("  {}: {}\n", r.ok() ? "stopped" : "FAILED", r.message);
+  print_stats(r.stats);
+  std::cout << fmt::format("  wall time {:.3f} s for {:.3g} s simulated\n", wall, r.t_stop);
+
+  // Linearised response to the same pulses, and the head-point cueing signals.
+  const LinearModel lm = linearize_upright(sim, run.start);
+  const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, r.t);
+  std::vector<double> lin_roll(r.samples()), lin_steer_rate(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) {
+    lin_roll[k] = X(k, lm.index("rot_x"));
+    lin_steer_rate[k] = X(k, lm.index("delta_rate"));
+  }
+  std::vector<std::vector<double>> head(12, std::vector<double>(r.samples()));
+  {
+    std::vector<std::pair<int, InputPulse>> pulses;
+    for (const auto& p : sc.pulses) pulses.push_back({ModelInfo<Bike>::input(p.input), p});
+    Eigen::Matrix<double, BikeSim::kN, 1> xd;
+    Eigen::Matrix<double, 12, 1> h;
+    double in[Bike::kNinputs];
+    for (std::size_t k = 0; k < r.samples(); ++k) {
+      const double* x = &r.x[k * r.n_state];
+      for (double& v : in) v = 0;
+      for (const auto& [i, p] : pulses) in[i] += p.at(r.t[k]);
+      sim.set_inputs([&](double, const double*, double* w) {
+        for (int j = 0; j < Bike::kNinputs; ++j) w[j] = in[j];
+      });
+      sim.rhs(r.t[k], x, xd.data());
+      Bike::head_motion(r.t[k], x, x + Bike::kNq, x + Bike::kNq + Bike::kNu, in, sim.parameters().data(),
+                        xd.data() + Bike::kNq, h.data());
+      for (int j = 0; j < 12; ++j) head[j][k] = h[j];
+    }
+    sim.set_inputs(nullptr);
+  }
+
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/bicycle_" + sc.name;
+  {
+    std::vector<std::string> header{"t"};
+    std::vector<std::vector<double>> cols{r.t};
+    for (int i = 0; i < r.n_state; ++i) {
+      header.push_back(r.state_names[i]);
+      std::vector<double> c(r.samples());
+      for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.state(k, i);
+      cols.push_back(std::move(c));
+    }
+    for (int i = 0; i < r.n_outputs; ++i) {
+      header.push_back(r.output_names[i]);
+      cols.push_back(output_column(r, r.output_names[i]));
+    }
+    const char* head_names[12] = {"head_ax", "head_ay", "head_az", "head_fx", "head_fy", "head_fz",
+                                  "head_wx", "head_wy", "head_wz", "head_alphax", "head_alphay", "head_alphaz"};
+    for (int j = 0; j < 12; ++j) {
+      header.push_back(head_names[j]);
+      cols.push_back(head[j]);
+    }
+    header.push_back("linear_roll");
+    cols.push_back(lin_roll);
+    header.push_back("linear_steer_rate");
+    cols.push_back(lin_steer_rate);
+    write_csv(base + ".csv", header, cols);
+    std::cout << "  wrote " << base << ".csv (states, outputs, head-point cueing in rear-frame axes, linear model)\n";
+  }
+  if (o.plot) {
+    auto deg = [](std::vector<double> v) {
+      for (double& x : v) x *= 180.0 / M_PI;
+      return v;
+    };
+    PlotSpec spec;
+    spec.title = fmt::format("Bicycle with tyres: {} (v = {} m/s)", sc.name, sc.speed);
+    spec.xlabel = "time [s]";
+    spec.ylabel = "roll (lean) angle [deg]";
+    spec.y2label = "steer rate [rad/s]";
+    spec.zero_line = true;
+    // Both axes symmetric about zero, scaled by the nonlinear response (the linearised one
+    // may grow without bound where the bicycle is unstable).
+    auto peak = [](const std::vector<double>& v) {
+      double m = 0;
+      for (double x : v) m = std::max(m, std::fabs(x));
+      return m > 0 ? 1.3 * m : 1.0;
+    };
+    const double r1 = peak(deg(output_column(r, "roll"))), r2 = peak(output_column(r, "steer_rate"));
+    spec.extra = fmt::format("set yrange [{}:{}]\nset y2range [{}:{}]", -r1, r1, -r2, r2);
+    spec.series.push_back({"roll, nonlinear", r.t, deg(output_column(r, "roll")), "lines", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"roll, linearised", r.t, deg(lin_roll), "dashed", 1, "#1f77b4", 1.2});
+    spec.series.push_back({"steer rate, nonlinear", r.t, output_column(r, "steer_rate"), "lines", 2, "#d62728", 2.0});
+    spec.series.push_back({"steer rate, linearised", r.t, lin_steer_rate, "dashed", 2, "#d62728", 1.2});
+    std::string why;
+    if (plot_png(spec, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return r.ok() ? 0 : 1;
+}
+
+// ---- eig -------------------------------------------------------------------------------
+
+struct EigOptions {
+  BicycleSource src;
+  double v_min = 0.0, v_max = 10.0, dv = 0.05;
+  std::string out = "out";
+  bool plot = true, all_modes = false;
+  std::string name = "eig_bicycle";
+};
+
+int run_eig(const EigOptions& o) {
+  if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
+    throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
+  BikeSim sim(o.src.parameters());
+  std::cout << fmt::format("Eigenvalues of the bicycle with tyres ({}, tyres: {}{}), {} to {} m/s\n",
+                           o.src.bicycle_name(), o.src.tyres().source,
+                           o.src.stiffness != 1.0 ? fmt::format(", stiffness x{}", o.src.stiffness) : "", o.v_min,
+                           o.v_max);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<BicycleEigen> sweep;
+  // Upright steady states need v > 0 (the slip of a wheel at rest is not defined by
+  // relaxation alone); the sweep starts at the first positive grid speed.
+  const int n = static_cast<int>(std::floor((o.v_max - o.v_min) / o.dv + 0.5));
+  for (int k = 0; k <= n; ++k) {
+    const double v = o.v_min + k * o.dv;
+    if (v <= 0) continue;
+    sweep.push_back(bicycle_eigen(sim, v));
+  }
+  const double t_sweep = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const CharacteristicSpeeds cs = characteristic_speeds(sim, std::max(o.v_min, o.dv), o.v_max, 0.25);
+  const double t_roots = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  double max_res = 0, max_coupling = 0;
+  for (const auto& e : sweep) {
+    max_res = std::max(max_res, e.steady_residual);
+    max_coupling = std::max(max_coupling, e.block_coupling);
+  }
+  std::cout << fmt::format("  {} speeds in {:.3f} s ({:.3f} ms per speed: steady state, exact linearisation, eigenvalues)\n",
+                           sweep.size(), t_sweep, 1e3 * t_sweep / std::max<std::size_t>(1, sweep.size()));
+  std::cout << fmt::format("  largest steady-state residual {:.2e}; lateral/in-plane coupling {:.1e}\n", max_res, max_coupling);
+  std::cout << fmt::format("  weave speed   v_w = {:.12f} m/s\n", cs.weave);
+  std::cout << fmt::format("  capsize speed v_c = {:.12f} m/s   ({} linearisations, {:.3f} s)\n", cs.capsize,
+                           cs.evaluations, t_roots);
+  if (std::isfinite(cs.weave) && std::isfinite(cs.capsize))
+    std::cout << fmt::format("  self-stable from {:.3f} to {:.3f} m/s\n", cs.weave, cs.capsize);
+
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/" + o.name;
+  {
+    std::vector<double> v, wr0, wi0, wr1, wi1, cap, cas;
+    for (const auto& e : sweep) {
+      v.push_back(e.v);
+      wr0.push_back(e.weave[0].real());
+      wi0.push_back(std::fabs(e.weave[0].imag()));
+      wr1.push_back(e.weave[1].real());
+      wi1.push_back(std::fabs(e.weave[1].imag()));
+      cap.push_back(e.capsize);
+      cas.push_back(e.castering);
+    }
+    write_csv(base + ".csv", {"v", "weave1_real", "weave1_imag", "weave2_real", "weave2_imag", "capsize", "castering"},
+              {v, wr0, wi0, wr1, wi1, cap, cas});
+    std::FILE* f = std::fopen((base + "_all_modes.csv").c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + base + "_all_modes.csv");
+    std::fprintf(f, "v,block,label,real,imag\n");
+    for (const auto& e : sweep)
+      for (const auto& m : e.modes)
+        std::fprintf(f, "%.17g,%s,%s,%.17g,%.17g\n", e.v, m.block.c_str(), m.label.c_str(), m.value.real(), m.value.imag());
+    std::fclose(f);
+    std::cout << "  wrote " << base << ".csv and " << base << "_all_modes.csv\n";
+  }
+  if (o.plot) {
+    PlotSpec spec;
+    spec.title = fmt::format("Bicycle with tyres ({}): v_w = {:.3f} m/s, v_c = {:.3f} m/s", o.src.bicycle_name(),
+                             cs.weave, cs.capsize);
+    spec.xlabel = "forward speed v [m/s]";
+    spec.ylabel = "eigenvalue [1/s]: real parts solid, imaginary parts dashed";
+    spec.zero_line = true;
+    std::vector<double> v, wr0, wr1, wi, cap, cas;
+    for (const auto& e : sweep) {
+      v.push_back(e.v);
+      wr0.push_back(e.weave[0].real());
+      wr1.push_back(e.weave[1].real());
+      wi.push_back(std::fabs(e.weave[0].imag()));
+      cap.push_back(e.capsize);
+      cas.push_back(e.castering);
+    }
+    spec.series.push_back({"weave", v, wr0, "lines", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"", v, wr1, "lines", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"weave, imaginary", v, wi, "dashed", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"capsize", v, cap, "lines", 1, "#d62728", 2.0});
+    spec.series.push_back({"castering", v, cas, "lines", 1, "#2ca02c", 2.0});
+    if (o.all_modes) {
+      std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> tyre_re, tyre_im;
+      for (const auto& e : sweep)
+        for (const auto& m : e.modes) {
+          if (m.label == "weave" || m.label == "capsize" || m.label == "castering") continue;
+          tyre_re[m.label].first.push_back(e.v);
+          tyre_re[m.label].second.push_back(m.value.real());
+          if (m.value.imag() > 0) {
+            tyre_im[m.label].first.push_back(e.v);
+            tyre_im[m.label].second.push_back(m.value.imag());
+          }
+        }
+      for (auto& [label, xy] : tyre_re) spec.series.push_back({label, xy.first, xy.second, "dots", 1, "", 1.0});
+      for (auto& [label, xy] : tyre_im) spec.series.push_back({label + ", imaginary", xy.first, xy.second, "dots", 1, "", 1.0});
+    } else {
+      spec.extra = "set yrange [-10:10]";
+    }
+    if (o.src.bicycle_file.empty()) {
+      // The benchmark's no-slip values (Meijaard et al. 2007, Table 2) as dots.
+      const CsvTable ref = read_csv(BIKEDYN_DATA_DIR "/reference/meijaard2007_eigenvalues.csv");
+      const auto& rv = ref.columns[ref.column("v")];
+      spec.series.push_back({"benchmark, no slip: weave", rv, ref.columns[ref.column("weave_real")], "points", 1, "black", 1});
+      spec.series.push_back({"benchmark: weave imaginary", rv, ref.columns[ref.column("weave_imag")], "points", 1, "#555555", 1});
+      spec.series.push_back({"benchmark: capsize", rv, ref.columns[ref.column("capsize")], "points", 1, "#8b0000", 1});
+      spec.series.push_back({"benchmark: castering", rv, ref.columns[ref.column("castering")], "points", 1, "#006400", 1});
+    }
+    std::string why;
+    if (plot_png(spec, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+  {
+    auto o = std::make_shared<SimulateOptions>();
+    std::string presets;
+    for (const auto& p : bicycle_presets()) presets += "\n    " + p.name + ": " + p.description;
+    CLI::App* c = simulate.add_subcommand(
+        "bicycle", "The Whipple bicycle with tyres from upright straight running, disturbed by input pulses. "
+                   "Writes CSV and a PNG of roll and steer rate (nonlinear and linearised). Presets:" + presets);
+    o->src.add_options(c);
+    std::vector<std::string> names;
+    for (const auto& p : bicycle_presets()) names.push_back(p.name);
+    c->add_option("--preset", o->preset, "scenario")->check(CLI::IsMember(names))->capture_default_str();
+    c->add_option("--speed", o->speed, "forward speed [m/s] (overrides the preset's)");
+    c->add_option("--pulse", o->pulses,
+                  "input pulse input:amplitude:start:duration, inputs T_steer [N m], F_saddle [N], T_drive [N m] "
+                  "(replaces the preset's; repeatable)");
+    c->add_option("--t-end", o->t_end, "end time [s] (overrides the preset's)");
+    c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
+    c->add_flag("!--no-plot", o->plot, "skip the PNG");
+    actions.push_back({c, [o]() { return run_simulate(*o); }});
+  }
+  {
+    auto o = std::make_shared<EigOptions>();
+    CLI::App* c = app.add_subcommand(
+        "eig", "Eigenvalues against forward speed of the bicycle with tyres, labelled by mode, with the weave and "
+               "capsize speeds located by root finding. Writes CSV and a PNG in the style of the benchmark paper.");
+    o->src.add_options(c);
+    c->add_option("--v-min", o->v_min, "lowest speed [m/s]")->capture_default_str();
+    c->add_option("--v-max", o->v_max, "highest speed [m/s]")->capture_default_str();
+    c->add_option("--dv", o->dv, "speed step [m/s]")->capture_default_str();
+    c->add_option("--name", o->name, "base name of the output files")->capture_default_str();
+    c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
+    c->add_flag("--all-modes", o->all_modes, "plot the tyres' modes too (wide vertical range)");
+    c->add_flag("!--no-plot", o->plot, "skip the PNG");
+    actions.push_back({c, [o]() { return run_eig(*o); }});
+  }
+}
+
+}  // namespace bikedyn::cli

@@ -17,3 +17,5 @@ set(BIKEDYN_WHEEL_MODEL_LIBS
   bikedyn_model_wheel_vcx bikedyn_model_wheel_vax bikedyn_model_wheel_relax bikedyn_model_wheel_vcx_baked)
 
 bikedyn_test(test_jacobians SOURCES test_jacobians.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
+bikedyn_test(test_ginac_agreement SOURCES test_ginac_agreement.cpp
+  LIBS bikegen_lib bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})

@@ -31,7 +31,8 @@
 // (tests/test_jacobians.cpp injects one into every such entry and checks).
 #pragma once
 
-#include <cfenv>
+#include "rounding.hpp"
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -119,23 +120,15 @@ inline JacobianCheck check_jacobian(const JacobianSpec& s, const KernelPoint& x0
   run(s.value, x0, f0.data());
   if (tamper) tamper(J);
 
-  // Central differences with steps h and 2h, column by column. At each point f is also
-  // evaluated with rounding towards +inf and towards -inf: directed rounding makes every
-  // operation err to one side, so the spread of the three values measures the rounding
-  // error of f there, including cancellations no linear estimate sees (the torque about
-  // the axle, r Fx, is the sum of contact-force torques of ~10 N m that cancel exactly
-  // only on the unit sphere).
+  // Central differences with steps h and 2h, column by column, and at each point the
+  // rounding error of f measured by directed rounding (support/rounding.hpp): it sees
+  // cancellations no linear estimate does (the torque about the axle, r Fx, is the sum of
+  // contact-force torques of ~10 N m that cancel exactly only on the unit sphere).
   std::vector<double> d1(J.size()), d2(J.size()), noise(J.size());
   out.tolerance.resize(static_cast<std::size_t>(rows) * cols);
-  std::vector<double> fr(rows + 1);
   auto evaluate = [&](const KernelPoint& x, double* f, double* n) {
-    run(s.value, x, f);
-    for (int mode : {FE_UPWARD, FE_DOWNWARD}) {
-      std::fesetround(mode);
-      run(s.value, x, fr.data());
-      std::fesetround(FE_TONEAREST);
-      for (int i = 0; i < rows; ++i) n[i] = std::max(n[i], std::fabs(fr[i] - f[i]));
-    }
+    const auto spread = rounding_spread(rows, [&](double* o) { run(s.value, x, o); }, f);
+    for (int i = 0; i < rows; ++i) n[i] = std::max(n[i], spread[i]);
   };
   auto central = [&](const Column& col, double h, double* d, double* n) {
     KernelPoint xp = x0, xm = x0;

@@ -1,0 +1,299 @@
+// The compiled kernels against GiNaC's own evaluation of the same expressions: the model
+// definitions are rebuilt in this process (bikegen_lib), every symbol is substituted by
+// the exact value of the double the kernel receives, and GiNaC evaluates with 30 digits.
+// What is compared is therefore everything between the expressions and the machine code:
+// the expression graph, CSE, the C printer, the templates and the compiler.
+//
+// Tolerance per entry: |kernel - GiNaC| <= 8 spread + 8 eps |GiNaC| + 2 |GiNaC_30 - GiNaC_60|.
+//   spread: the kernel's own rounding error measured by directed rounding
+//     (support/rounding.hpp). A baked kernel did part of its arithmetic at generation
+//     time, in double, where directed rounding at run time cannot see it; the spread of
+//     its runtime counterpart, which does those operations at run time, is added.
+//   8 eps |GiNaC|: the rounding of the final result.
+//   |GiNaC_30 - GiNaC_60|: GiNaC's own error at 30 digits, measured against 60 digits
+//     (only for entries that fail without it, to save time). It matters for entries that
+//     are exactly zero, where the kernel's CSE cancelled like terms symbolically and
+//     GiNaC's 30-digit sum leaves ~1e-37.
+// A mis-printed operator, a dropped term or a wrongly shared temporary changes entries by
+// far more than these rounding errors.
+#include "support/model_kernels.hpp"
+#include "support/rounding.hpp"
+#include "support/wheel_models.hpp"
+#include "support/wheel_states.hpp"
+
+#include "core/model.hpp"
+#include "core/nonsmooth.hpp"
+#include "models/models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <random>
+#include <type_traits>
+
+namespace bikedyn::test {
+namespace {
+
+using bikegen::SymbolKind;
+using bikegen::codegen::KernelSpec;
+
+constexpr int kDigits = 30;
+// GiNaC's evaluation of the large Jacobians takes ~0.7 s per point, so they are checked at
+// fewer points than the small kernels.
+constexpr int kPointsSmallKernels = 24;
+constexpr int kPointsLargeKernels = 6;
+constexpr std::size_t kLargeKernelEntries = 60;
+
+struct Reference {
+  bikegen::ModelDefinition def;
+  std::vector<KernelSpec> kernels;
+};
+
+template <class Model>
+bikegen::ModelDefinition make_definition() {
+  std::string name = Model::kName;
+  if (is_baked<Model>()) name = name.substr(0, name.size() - 6);
+  for (const auto& e : bikegen::models::catalogue())
+    if (e.name == name) return e.make();
+  throw std::logic_error("no model " + name + " in the generator's catalogue");
+}
+
+template <class Model>
+const Reference& reference() {
+  static const Reference r = [] {
+    bikegen::register_nonsmooth_functions();
+    Reference ref{make_definition<Model>(), {}};
+    ref.kernels = bikegen::standard_kernels(ref.def);
+    return ref;
+  }();
+  return r;
+}
+
+// The exact value of a double, as a GiNaC number with kDigits digits.
+GiNaC::ex exact(double v) {
+  int e = 0;
+  const double m = std::frexp(v, &e);
+  const long long mantissa = static_cast<long long>(std::ldexp(m, 53));
+  return (GiNaC::numeric(mantissa) * GiNaC::pow(GiNaC::numeric(2), e - 53)).evalf();
+}
+
+GiNaC::exmap substitution(const bikegen::SymbolRegistry& reg, const KernelPoint& x) {
+  GiNaC::exmap m;
+  m[reg.time()] = exact(x.t);
+  auto put = [&](SymbolKind kind, const std::vector<double>& v) {
+    const auto& syms = reg.of(kind);
+    if (syms.size() > v.size()) throw std::logic_error(std::string("too few values for ") + bikegen::kind_name(kind));
+    for (std::size_t i = 0; i < syms.size(); ++i) m[syms[i].symbol] = exact(v[i]);
+  };
+  put(SymbolKind::kCoordinate, x.q);
+  put(SymbolKind::kSpeed, x.u);
+  put(SymbolKind::kState, x.z);
+  put(SymbolKind::kInput, x.inputs);
+  put(SymbolKind::kParameter, x.p);
+  put(SymbolKind::kAuxiliary, x.a);
+  return m;
+}
+
+// The model whose kernels do at run time what a baked model did at generation time.
+template <class Model>
+struct RuntimeCounterpart {
+  using type = Model;
+};
+template <>
+struct RuntimeCounterpart<models::WheelVcxBaked> {
+  using type = models::WheelVcx;
+};
+
+// The compiled kernel of that name; all output arrays written one after the other.
+template <class Model>
+std::function<int(const KernelPoint&, double*)> compiled(const std::string& name) {
+  using K = std::function<int(const KernelPoint&, double*)>;
+  static const std::map<std::string, K> kernels{
+      {"mass_matrix", BIKEDYN_KERNEL(Model, mass_matrix)},
+      {"forcing", BIKEDYN_KERNEL(Model, forcing)},
+      {"dynamics",
+       [](const KernelPoint& x, double* o) {
+         return Model::dynamics(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), o,
+                                o + Model::kNu * Model::kNu);
+       }},
+      {"kinematics", BIKEDYN_KERNEL(Model, kinematics)},
+      {"kinematics_jac_q", BIKEDYN_KERNEL(Model, kinematics_jac_q)},
+      {"kinematics_jac_u", BIKEDYN_KERNEL(Model, kinematics_jac_u)},
+      {"relaxation", BIKEDYN_KERNEL(Model, relaxation)},
+      {"relaxation_jac_q_u_z", BIKEDYN_KERNEL(Model, relaxation_jac_q_u_z)},
+      {"relaxation_jac_inputs", BIKEDYN_KERNEL(Model, relaxation_jac_inputs)},
+      {"forcing_jac_q_u_z", BIKEDYN_KERNEL(Model, forcing_jac_q_u_z)},
+      {"forcing_jac_inputs", BIKEDYN_KERNEL(Model, forcing_jac_inputs)},
+      {"mass_matrix_times_jac_q",
+       [](const KernelPoint& x, double* o) {
+         return Model::mass_matrix_times_jac_q(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(),
+                                               x.p.data(), x.a.data(), o);
+       }},
+      {"outputs", BIKEDYN_KERNEL(Model, outputs)},
+  };
+  auto it = kernels.find(name);
+  if (it == kernels.end()) throw std::logic_error("this test does not know the kernel " + name + "; add it");
+  return it->second;
+}
+
+// GiNaC's error at kDigits digits: the difference to an evaluation with twice as many.
+double ginac_error(const GiNaC::ex& e, const KernelPoint& x, const bikegen::SymbolRegistry& reg,
+                   const GiNaC::ex& at_digits) {
+  GiNaC::Digits = 2 * kDigits;
+  const GiNaC::ex precise = e.subs(substitution(reg, x), GiNaC::subs_options::no_pattern).evalf();
+  GiNaC::Digits = kDigits;
+  if (!GiNaC::is_a<GiNaC::numeric>(precise)) return INFINITY;
+  return std::fabs(GiNaC::ex_to<GiNaC::numeric>(at_digits - precise).to_double());
+}
+
+struct Agreement {
+  double worst_ratio = 0;
+  double worst_relative = 0;  // over entries above 1e-6 of their array's largest
+  long entries = 0;
+};
+
+// Compares every kernel of the model at the point; returns failures as text.
+template <class Model>
+std::string compare_at(const KernelPoint& x, bool large_kernels, std::map<std::string, Agreement>& stats) {
+  const Reference& ref = reference<Model>();
+  const GiNaC::exmap values = substitution(*ref.def.symbols, x);
+  std::string failures;
+  for (const KernelSpec& spec : ref.kernels) {
+    std::size_t n = 0;
+    for (const auto& a : spec.arrays) n += a.entries.size();
+    if ((n > kLargeKernelEntries) != large_kernels) continue;
+    const auto kernel = compiled<Model>(spec.name);
+    std::vector<double> k(n + 1);
+    int status = 0;
+    auto spread = rounding_spread(n, [&](double* o) { status |= kernel(x, o); }, k.data());
+    if (status) failures += spec.name + " returned " + std::to_string(status) + "\n";
+    using Runtime = typename RuntimeCounterpart<Model>::type;
+    if (!std::is_same_v<Runtime, Model>) {
+      const auto runtime_kernel = compiled<Runtime>(spec.name);
+      const auto more = rounding_spread(n, [&](double* o) { runtime_kernel(x, o); });
+      for (std::size_t i = 0; i < n; ++i) spread[i] += more[i];
+    }
+    Agreement& st = stats[spec.name];
+    std::size_t e = 0;
+    for (const auto& arr : spec.arrays) {
+      std::vector<GiNaC::ex> exact_values;
+      double largest = 0;  // of the array, for the relative-error statistic
+      for (const auto& entry : arr.entries) {
+        exact_values.push_back(entry.subs(values, GiNaC::subs_options::no_pattern).evalf());
+        if (GiNaC::is_a<GiNaC::numeric>(exact_values.back()))
+          largest = std::max(largest, std::fabs(GiNaC::ex_to<GiNaC::numeric>(exact_values.back()).to_double()));
+      }
+      for (std::size_t j = 0; j < arr.entries.size(); ++j, ++e) {
+        const GiNaC::ex& v = exact_values[j];
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+          failures += spec.name + " " + arr.name + "[" + std::to_string(j) + "]: GiNaC gives no real number\n";
+          continue;
+        }
+        const double g = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        const double err = std::fabs(k[e] - g);
+        double tol = 8 * spread[e] + 8 * std::numeric_limits<double>::epsilon() * std::fabs(g);
+        if (!(err <= tol)) tol += 2 * ginac_error(arr.entries[j], x, *ref.def.symbols, v);
+        ++st.entries;
+        st.worst_ratio = std::max(st.worst_ratio, tol > 0 ? err / tol : (err > 0 ? INFINITY : 0.0));
+        if (std::fabs(g) > 1e-6 * largest) st.worst_relative = std::max(st.worst_relative, err / std::fabs(g));
+        if (!(err <= tol)) {
+          const std::size_t row = j % static_cast<std::size_t>(arr.rows), col = j / static_cast<std::size_t>(arr.rows);
+          char line[400];
+          std::snprintf(line, sizeof line, "%s %s(%s%s%s): compiled %.17g, GiNaC %.17g, |difference| %.3g > %.3g\n",
+                        spec.name.c_str(), arr.name.c_str(), arr.row_names.at(row).c_str(),
+                        arr.cols > 1 ? ", " : "", arr.cols > 1 ? arr.col_names.at(col).c_str() : "", k[e], g,
+                        err, tol);
+          failures += line;
+        }
+      }
+    }
+  }
+  return failures;
+}
+
+template <class Model>
+class GinacAgreementTest : public ::testing::Test {
+ protected:
+  void SetUp() override { GiNaC::Digits = kDigits; }
+};
+TYPED_TEST_SUITE(GinacAgreementTest, AllWheelModels, ModelNames);
+
+// The points: valid rolling states, and states with the wheel lifted off the road (the
+// other branch of the unilateral normal force). A baked model gets the default
+// parameters, which it has compiled in; the others random parameters.
+template <class Model>
+KernelPoint random_point(std::mt19937_64& rng, int k) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::vector<double> p =
+      is_baked<Model>() || k % 3 == 0 ? default_parameters<Model>() : random_wheel_parameters<Model>(rng);
+  double x[Model::kNq + Model::kNu + Model::kNz];
+  random_wheel_state<Model>(rng, p.data(), x);
+  if (k % 4 == 3) x[ModelInfo<Model>::state("z")] += 0.01;
+  std::vector<double> a(Model::kNu);
+  for (double& v : a) v = 5 * unit(rng);
+  KernelPoint pt = point_from_state<Model>(x, p, a);
+  pt.t = unit(rng);
+  return pt;
+}
+
+void check_points(const std::function<std::string(std::mt19937_64&, int, std::map<std::string, Agreement>&)>& at,
+                  int points) {
+  std::mt19937_64 rng(4242);
+  std::map<std::string, Agreement> stats;
+  int reported = 0;
+  for (int k = 0; k < points; ++k) {
+    const std::string f = at(rng, k, stats);
+    if (!f.empty() && reported++ < 10) ADD_FAILURE() << "point " << k << ":\n" << f;
+  }
+  EXPECT_EQ(reported, 0) << "points with disagreements";
+  for (const auto& [name, s] : stats)
+    std::printf("  %-26s worst |err|/tol %.3g, worst relative %.3g (%ld entries)\n", name.c_str(), s.worst_ratio,
+                s.worst_relative, s.entries);
+}
+
+TYPED_TEST(GinacAgreementTest, SmallKernels) {
+  check_points(
+      [](std::mt19937_64& rng, int k, std::map<std::string, Agreement>& st) {
+        return compare_at<TypeParam>(random_point<TypeParam>(rng, k), false, st);
+      },
+      kPointsSmallKernels);
+}
+
+TYPED_TEST(GinacAgreementTest, LargeKernels) {
+  check_points(
+      [](std::mt19937_64& rng, int k, std::map<std::string, Agreement>& st) {
+        return compare_at<TypeParam>(random_point<TypeParam>(rng, k), true, st);
+      },
+      kPointsLargeKernels);
+}
+
+// The generated tables describe the same model as the definition: names of every
+// variable, parameter defaults (bit for bit) and the output names, in order.
+TYPED_TEST(GinacAgreementTest, TablesMatchTheDefinition) {
+  using Model = TypeParam;
+  const Reference& ref = reference<Model>();
+  const auto& reg = *ref.def.symbols;
+  auto names = [&](SymbolKind k) {
+    std::vector<std::string> v;
+    for (const auto& s : reg.of(k)) v.push_back(s.name);
+    return v;
+  };
+  EXPECT_EQ(names(SymbolKind::kCoordinate), table(Model::q_names(), Model::kNq, "q"));
+  EXPECT_EQ(names(SymbolKind::kSpeed), table(Model::u_names(), Model::kNu, "u"));
+  EXPECT_EQ(names(SymbolKind::kState), table(Model::z_names(), Model::kNz, "z"));
+  EXPECT_EQ(names(SymbolKind::kInput), table(Model::inputs_names(), Model::kNinputs, "inputs"));
+  EXPECT_EQ(names(SymbolKind::kParameter), table(Model::p_names(), Model::kNp, "p"));
+  std::vector<std::string> outputs;
+  for (const auto& o : ref.def.outputs) outputs.push_back(o.name);
+  EXPECT_EQ(outputs, table(Model::outputs_names(), Model::kNoutputs, "outputs"));
+  const auto& params = reg.of(SymbolKind::kParameter);
+  for (int i = 0; i < Model::kNp; ++i) EXPECT_EQ(Model::p_defaults()[i], params[i].default_value) << params[i].name;
+  for (int qi : Model::kQuaternions)
+    EXPECT_NE(std::find(ref.def.quaternions.begin(), ref.def.quaternions.end(), qi), ref.def.quaternions.end());
+}
+
+}  // namespace
+}  // namespace bikedyn::test

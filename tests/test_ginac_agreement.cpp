@@ -107,38 +107,6 @@ struct RuntimeCounterpart<models::WheelVcxBaked> {
   using type = models::WheelVcx;
 };
 
-// The compiled kernel of that name; all output arrays written one after the other.
-template <class Model>
-std::function<int(const KernelPoint&, double*)> compiled(const std::string& name) {
-  using K = std::function<int(const KernelPoint&, double*)>;
-  static const std::map<std::string, K> kernels{
-      {"mass_matrix", BIKEDYN_KERNEL(Model, mass_matrix)},
-      {"forcing", BIKEDYN_KERNEL(Model, forcing)},
-      {"dynamics",
-       [](const KernelPoint& x, double* o) {
-         return Model::dynamics(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), o,
-                                o + Model::kNu * Model::kNu);
-       }},
-      {"kinematics", BIKEDYN_KERNEL(Model, kinematics)},
-      {"kinematics_jac_q", BIKEDYN_KERNEL(Model, kinematics_jac_q)},
-      {"kinematics_jac_u", BIKEDYN_KERNEL(Model, kinematics_jac_u)},
-      {"relaxation", BIKEDYN_KERNEL(Model, relaxation)},
-      {"relaxation_jac_q_u_z", BIKEDYN_KERNEL(Model, relaxation_jac_q_u_z)},
-      {"relaxation_jac_inputs", BIKEDYN_KERNEL(Model, relaxation_jac_inputs)},
-      {"forcing_jac_q_u_z", BIKEDYN_KERNEL(Model, forcing_jac_q_u_z)},
-      {"forcing_jac_inputs", BIKEDYN_KERNEL(Model, forcing_jac_inputs)},
-      {"mass_matrix_times_jac_q",
-       [](const KernelPoint& x, double* o) {
-         return Model::mass_matrix_times_jac_q(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(),
-                                               x.p.data(), x.a.data(), o);
-       }},
-      {"outputs", BIKEDYN_KERNEL(Model, outputs)},
-  };
-  auto it = kernels.find(name);
-  if (it == kernels.end()) throw std::logic_error("this test does not know the kernel " + name + "; add it");
-  return it->second;
-}
-
 // GiNaC's error at kDigits digits: the difference to an evaluation with twice as many.
 double ginac_error(const GiNaC::ex& e, const KernelPoint& x, const bikegen::SymbolRegistry& reg,
                    const GiNaC::ex& at_digits) {
@@ -165,14 +133,14 @@ std::string compare_at(const KernelPoint& x, bool large_kernels, std::map<std::s
     std::size_t n = 0;
     for (const auto& a : spec.arrays) n += a.entries.size();
     if ((n > kLargeKernelEntries) != large_kernels) continue;
-    const auto kernel = compiled<Model>(spec.name);
+    const auto& kernel = kernel_named<Model>(spec.name).call;
     std::vector<double> k(n + 1);
     int status = 0;
     auto spread = rounding_spread(n, [&](double* o) { status |= kernel(x, o); }, k.data());
     if (status) failures += spec.name + " returned " + std::to_string(status) + "\n";
     using Runtime = typename RuntimeCounterpart<Model>::type;
     if (!std::is_same_v<Runtime, Model>) {
-      const auto runtime_kernel = compiled<Runtime>(spec.name);
+      const auto& runtime_kernel = kernel_named<Runtime>(spec.name).call;
       const auto more = rounding_spread(n, [&](double* o) { runtime_kernel(x, o); });
       for (std::size_t i = 0; i < n; ++i) spread[i] += more[i];
     }

@@ -99,4 +99,47 @@ std::vector<JacobianSpec> jacobian_specs() {
   return s;
 }
 
+struct NamedKernel {
+  std::string name;   // without the model prefix
+  std::size_t size;   // numbers written: all output arrays, one after the other
+  PointFunction call;
+};
+
+// Every standard kernel of a model.
+template <class Model>
+const std::vector<NamedKernel>& all_kernels() {
+  constexpr std::size_t nq = Model::kNq, nu = Model::kNu, nz = Model::kNz, nin = Model::kNinputs;
+  static const std::vector<NamedKernel> k{
+      {"mass_matrix", nu * nu, BIKEDYN_KERNEL(Model, mass_matrix)},
+      {"forcing", nu, BIKEDYN_KERNEL(Model, forcing)},
+      {"dynamics", nu * nu + nu,
+       [](const KernelPoint& x, double* o) {
+         return Model::dynamics(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), o,
+                                o + Model::kNu * Model::kNu);
+       }},
+      {"kinematics", nq, BIKEDYN_KERNEL(Model, kinematics)},
+      {"kinematics_jac_q", nq * nq, BIKEDYN_KERNEL(Model, kinematics_jac_q)},
+      {"kinematics_jac_u", nq * nu, BIKEDYN_KERNEL(Model, kinematics_jac_u)},
+      {"relaxation", nz, BIKEDYN_KERNEL(Model, relaxation)},
+      {"relaxation_jac_q_u_z", nz * (nq + nu + nz), BIKEDYN_KERNEL(Model, relaxation_jac_q_u_z)},
+      {"relaxation_jac_inputs", nz * nin, BIKEDYN_KERNEL(Model, relaxation_jac_inputs)},
+      {"forcing_jac_q_u_z", nu * (nq + nu + nz), BIKEDYN_KERNEL(Model, forcing_jac_q_u_z)},
+      {"forcing_jac_inputs", nu * nin, BIKEDYN_KERNEL(Model, forcing_jac_inputs)},
+      {"mass_matrix_times_jac_q", nu * nq,
+       [](const KernelPoint& x, double* o) {
+         return Model::mass_matrix_times_jac_q(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(),
+                                               x.p.data(), x.a.data(), o);
+       }},
+      {"outputs", static_cast<std::size_t>(Model::kNoutputs), BIKEDYN_KERNEL(Model, outputs)},
+  };
+  return k;
+}
+
+template <class Model>
+const NamedKernel& kernel_named(const std::string& name) {
+  for (const auto& k : all_kernels<Model>())
+    if (k.name == name) return k;
+  throw std::logic_error("the tests do not know the kernel " + name + " (tests/support/model_kernels.hpp)");
+}
+
 }  // namespace bikedyn::test

@@ -11,7 +11,7 @@
 // [m/s], [rad/s], relaxed slips, inputs). 2h must not carry an evaluation across a kink:
 // the random states keep the tyre compressed by at least 4.9e-5 m (0.3 static
 // deflections), which a step of 2h changes by at most 3.2e-6 m (15 steps from
-// step(pen)); they keep kz pen - cz pen' at least 0.5 kz pen ~ 3 N from the ramp's kink,
+// step(pen)); they keep kz pen + cz pen' at least 0.5 kz pen ~ 3 N from the ramp's kink,
 // which 2h moves by at most cz 2.6e-6 + kz 3.2e-6 ~ 0.4 N; and they keep |v_cx|, |v_ax|
 // >= 0.1 m/s, 5e4 steps from the kink of |.|. The truncation error of D(h) is not small
 // everywhere: at large slip (|kappa| ~ 20 with |v_ax| ~ 0.2 m/s) the load-dependent slip

@@ -5,7 +5,7 @@
 //
 // "Valid" means what the Jacobian checks need: a unit quaternion; the tyre compressed
 // (Fz > 0) with a margin of several hundred finite-difference steps from both kinks of
-// Fz = step(pen) * ramp(kz pen - cz pen'); |v_cx| and |v_ax| away from the kink of |.|;
+// Fz = step(pen) * ramp(kz pen + cz pen'); |v_cx| and |v_ax| away from the kink of |.|;
 // moderate speeds; any lean up to 80 degrees.
 #pragma once
 
@@ -128,7 +128,7 @@ WheelStateFacts random_wheel_state(Rng& rng, const double* p, double* x,
 
     const Vec3 omega_body(range.max_tumble * unit(rng), range.max_spin * unit(rng), range.max_tumble * unit(rng));
     facts.omega_inertial = R * omega_body;
-    // Vertical speed chosen so that the compression rate keeps kz pen - cz pen' within
+    // Vertical speed chosen so that the compression rate keeps kz pen + cz pen' within
     // [0.5, 1.5] kz pen: Fz > 0 with a margin on both sides of the ramp's kink.
     facts.penetration_rate = 0.5 * kz * facts.penetration / cz * unit(rng);
     Vec3 v(range.max_horizontal_speed * unit(rng), range.max_horizontal_speed * unit(rng), 0.0);

@@ -12,11 +12,5 @@ function(bikedyn_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# ---- Generated kernels and physics (section 5 of issue 2) ----------------------------
-set(BIKEDYN_WHEEL_MODEL_LIBS
-  bikedyn_model_wheel_vcx bikedyn_model_wheel_vax bikedyn_model_wheel_relax bikedyn_model_wheel_vcx_baked)
-
-bikedyn_test(test_jacobians SOURCES test_jacobians.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
-bikedyn_test(test_ginac_agreement SOURCES test_ginac_agreement.cpp
-  LIBS bikegen_lib bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
-bikedyn_test(test_eq17 SOURCES test_eq17.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
+# Generated wheel kernels, generator pieces, runtime numerics, parameter files (issue 2).
+include(${CMAKE_CURRENT_SOURCE_DIR}/wheel_and_generator.cmake)

@@ -7,3 +7,4 @@ bikedyn_test(test_jacobians SOURCES test_jacobians.cpp LIBS bikedyn_runtime ${BI
 bikedyn_test(test_ginac_agreement SOURCES test_ginac_agreement.cpp
   LIBS bikegen_lib bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
 bikedyn_test(test_eq17 SOURCES test_eq17.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
+bikedyn_test(test_physics SOURCES test_physics.cpp LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})

@@ -35,10 +35,13 @@ struct BicycleEigen {
   std::vector<LabelledEigenvalue> modes;
   // The bicycle modes: weave has two values (a complex pair, or two reals below v_d).
   std::complex<double> weave[2];
-  double capsize = 0, castering = 0;
+  // Real roots, or one oscillatory pair (conjugates) where they merge at low speed.
+  std::complex<double> capsize, castering;
   bool weave_oscillatory() const { return weave[0].imag() != 0.0; }
   double weave_real() const { return std::max(weave[0].real(), weave[1].real()); }
-  double max_real_bicycle() const { return std::max({weave[0].real(), weave[1].real(), capsize, castering}); }
+  double max_real_bicycle() const {
+    return std::max({weave[0].real(), weave[1].real(), capsize.real(), castering.real()});
+  }
 };
 
 inline const std::vector<std::string>& lateral_states() {
@@ -108,32 +111,48 @@ BicycleEigen bicycle_eigen(Simulator<Model>& sim, double v) {
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return std::abs(el.eigenvalues()[a]) < std::abs(el.eigenvalues()[b]);
   });
-  // The four slowest: weave, capsize, castering.
+  // The four slowest: weave, capsize, castering. Below v_d the weave is two positive real
+  // roots (the inverted pendulum); capsize and castering may merge into an oscillatory
+  // pair at low speed (the Crescendo does; the benchmark bicycle does not).
   std::vector<std::complex<double>> slow;
   for (int k = 0; k < 4; ++k) slow.push_back(el.eigenvalues()[order[k]]);
-  std::vector<std::complex<double>> complex_pair, reals;
-  for (auto z : slow) (z.imag() != 0.0 ? complex_pair : reals).push_back(z);
+  std::vector<std::complex<double>> pairs, reals;  // pairs: the member with positive imaginary part
+  for (auto z : slow) {
+    if (z.imag() > 0) pairs.push_back(z);
+    else if (z.imag() == 0) reals.push_back(z);
+  }
   std::sort(reals.begin(), reals.end(), [](auto a, auto b) { return a.real() > b.real(); });
-  if (complex_pair.size() == 2) {
-    out.weave[0] = complex_pair[0].imag() > 0 ? complex_pair[0] : complex_pair[1];
-    out.weave[1] = std::conj(out.weave[0]);
-    out.capsize = reals.at(0).real();
-    out.castering = reals.at(1).real();
+  std::sort(pairs.begin(), pairs.end(), [](auto a, auto b) { return a.real() > b.real(); });
+  bool classified = true;
+  if (pairs.size() == 1 && reals.size() == 2) {
+    if (reals[1].real() > 0 && reals[1].real() > pairs[0].real()) {
+      out.weave[0] = reals[0];
+      out.weave[1] = reals[1];
+      out.capsize = pairs[0];
+      out.castering = std::conj(pairs[0]);
+    } else {
+      out.weave[0] = pairs[0];
+      out.weave[1] = std::conj(pairs[0]);
+      out.capsize = reals[0];
+      out.castering = reals[1];
+    }
   } else if (reals.size() == 4) {
-    // Below v_d: the two largest reals become the weave pair.
     out.weave[0] = reals[0];
     out.weave[1] = reals[1];
-    out.capsize = reals[2].real();
-    out.castering = reals[3].real();
+    out.capsize = reals[2];
+    out.castering = reals[3];
+  } else if (pairs.size() == 2) {
+    out.weave[0] = pairs[0];
+    out.weave[1] = std::conj(pairs[0]);
+    out.capsize = pairs[1];
+    out.castering = std::conj(pairs[1]);
   } else {
-    throw std::runtime_error("bicycle_eigen: the four slowest lateral modes at v = " + std::to_string(v) +
-                             " are not two reals and a pair or four reals; the tyres are too soft to tell "
-                             "the bicycle's modes from theirs");
+    classified = false;
   }
-  out.modes.push_back({"weave", "lateral", out.weave[0]});
-  out.modes.push_back({"weave", "lateral", out.weave[1]});
-  out.modes.push_back({"capsize", "lateral", out.capsize});
-  out.modes.push_back({"castering", "lateral", out.castering});
+  if (!classified)
+    throw std::runtime_error("bicycle_eigen: the four slowest lateral modes at v = " + std::to_string(v) +
+                             " m/s are not the bicycle's weave, capsize and castering; the tyres are too soft "
+                             "to tell the bicycle's modes from theirs");
   // The tyres' lateral modes: the steer-dominated oscillation is the wobble.
   int wobble_k = -1;
   double wobble_share = -1;
@@ -206,7 +225,8 @@ CharacteristicSpeeds characteristic_speeds(Simulator<Model>& sim, double v_min, 
   };
   auto capsize = [&](double v) {
     ++cs.evaluations;
-    return bicycle_eigen(sim, v).capsize;
+    const auto e = bicycle_eigen(sim, v);
+    return e.capsize.imag() == 0.0 ? e.capsize.real() : std::nan("");
   };
   double prev_v = v_min, prev_w = weave_re(v_min), prev_c = capsize(v_min);
   for (double v = v_min + dv; v <= v_max + 1e-12; v += dv) {

@@ -257,18 +257,22 @@ int run_eig(const EigOptions& o) {
   const std::string dir = ensure_dir(o.out);
   const std::string base = dir + "/" + o.name;
   {
-    std::vector<double> v, wr0, wi0, wr1, wi1, cap, cas;
+    std::vector<double> v, wr0, wi0, wr1, wi1, cap, capi, cas, casi;
     for (const auto& e : sweep) {
       v.push_back(e.v);
       wr0.push_back(e.weave[0].real());
       wi0.push_back(std::fabs(e.weave[0].imag()));
       wr1.push_back(e.weave[1].real());
       wi1.push_back(std::fabs(e.weave[1].imag()));
-      cap.push_back(e.capsize);
-      cas.push_back(e.castering);
+      cap.push_back(e.capsize.real());
+      capi.push_back(std::fabs(e.capsize.imag()));
+      cas.push_back(e.castering.real());
+      casi.push_back(std::fabs(e.castering.imag()));
     }
-    write_csv(base + ".csv", {"v", "weave1_real", "weave1_imag", "weave2_real", "weave2_imag", "capsize", "castering"},
-              {v, wr0, wi0, wr1, wi1, cap, cas});
+    write_csv(base + ".csv",
+              {"v", "weave1_real", "weave1_imag", "weave2_real", "weave2_imag", "capsize_real", "capsize_imag",
+               "castering_real", "castering_imag"},
+              {v, wr0, wi0, wr1, wi1, cap, capi, cas, casi});
     std::FILE* f = std::fopen((base + "_all_modes.csv").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + base + "_all_modes.csv");
     std::fprintf(f, "v,block,label,real,imag\n");
@@ -285,20 +289,25 @@ int run_eig(const EigOptions& o) {
     spec.xlabel = "forward speed v [m/s]";
     spec.ylabel = "eigenvalue [1/s]: real parts solid, imaginary parts dashed";
     spec.zero_line = true;
-    std::vector<double> v, wr0, wr1, wi, cap, cas;
+    std::vector<double> v, wr0, wr1, wi, cap, cas, cci_v, cci;
     for (const auto& e : sweep) {
       v.push_back(e.v);
       wr0.push_back(e.weave[0].real());
       wr1.push_back(e.weave[1].real());
       wi.push_back(std::fabs(e.weave[0].imag()));
-      cap.push_back(e.capsize);
-      cas.push_back(e.castering);
+      cap.push_back(e.capsize.real());
+      cas.push_back(e.castering.real());
+      if (e.capsize.imag() != 0.0) {
+        cci_v.push_back(e.v);
+        cci.push_back(std::fabs(e.capsize.imag()));
+      }
     }
     spec.series.push_back({"weave", v, wr0, "lines", 1, "#1f77b4", 2.0});
     spec.series.push_back({"", v, wr1, "lines", 1, "#1f77b4", 2.0});
     spec.series.push_back({"weave, imaginary", v, wi, "dashed", 1, "#1f77b4", 2.0});
     spec.series.push_back({"capsize", v, cap, "lines", 1, "#d62728", 2.0});
     spec.series.push_back({"castering", v, cas, "lines", 1, "#2ca02c", 2.0});
+    if (!cci.empty()) spec.series.push_back({"capsize-castering pair, imaginary", cci_v, cci, "dashed", 1, "#d62728", 1.5});
     if (o.all_modes) {
       std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> tyre_re, tyre_im;
       for (const auto& e : sweep)

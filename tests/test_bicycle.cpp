@@ -1,0 +1,298 @@
+// The Whipple bicycle with tyres (bicycle_relax): exact Jacobians, mass matrix, steady
+// state, the stiff-tyre limit against the published benchmark, energy, time responses.
+#include "bicycle_modes.hpp"
+#include "bicycle_scenarios.hpp"
+#include "csv.hpp"
+#include "support/finite_differences.hpp"
+#include "support/model_kernels.hpp"
+
+#include "bicycle_relax.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <random>
+
+using namespace bikedyn;
+using Bike = models::BicycleRelax;
+using BikeSim = Simulator<Bike>;
+using Info = ModelInfo<Bike>;
+
+namespace {
+
+BikeSim::Params default_params() {
+  return bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), default_tyres());
+}
+
+// A random state with both tyres compressed between 0.5 and 2 static deflections: random
+// orientation (roll up to 0.6 rad, any heading, steer up to 0.4 rad), speeds and slips,
+// then the height and pitch adjusted (secant steps) so that the contacts press the road.
+BikeSim::State random_state(std::mt19937& rng, BikeSim& sim) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const auto& p = sim.parameters();
+  BikeSim::State x;
+  x.setZero();
+  const double roll = 0.6 * U(rng), yaw = M_PI * U(rng), v = 5.0 + 3.0 * U(rng);
+  double pitch = 0.0;
+  auto orient = [&](double pt) {
+    // R = Rz(yaw) Rx(roll) Ry(pitch) as a quaternion product.
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(pt, Eigen::Vector3d::UnitY());
+    x[Info::state("qw")] = q.w();
+    x[Info::state("qx")] = q.x();
+    x[Info::state("qy")] = q.y();
+    x[Info::state("qz")] = q.z();
+  };
+  x[Info::state("x")] = 3.0 * U(rng);
+  x[Info::state("y")] = 3.0 * U(rng);
+  x[Info::state("delta")] = 0.4 * U(rng);
+  x[Info::state("thetaR")] = M_PI * U(rng);
+  x[Info::state("thetaF")] = M_PI * U(rng);
+  x[Info::state("vx")] = v;
+  x[Info::state("vy")] = 0.5 * U(rng);
+  x[Info::state("vz")] = 0.1 * U(rng);
+  x[Info::state("wx")] = U(rng);
+  x[Info::state("wy")] = 0.3 * U(rng);
+  x[Info::state("wz")] = U(rng);
+  x[Info::state("delta_rate")] = 2.0 * U(rng);
+  x[Info::state("omegaR")] = v / p[Info::p("rR")] * (1 + 0.05 * U(rng));
+  x[Info::state("omegaF")] = v / p[Info::p("rF")] * (1 + 0.05 * U(rng));
+  for (const char* s : {"kappaR", "kappaF"}) x[Info::state(s)] = 0.02 * U(rng);
+  for (const char* s : {"alphaR", "alphaF"}) x[Info::state(s)] = 0.05 * U(rng);
+  const double defl = 0.005 * (1.25 + 0.75 * U(rng));
+  Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+  auto heights = [&](double z, double pt) {
+    orient(pt);
+    x[Info::state("z")] = z;
+    sim.outputs(0.0, x.data(), y.data());
+    return std::pair{y[Info::output("heightR")], y[Info::output("heightF")]};
+  };
+  double z = p[Info::p("rR")] * std::cos(roll);
+  for (int it = 0; it < 30; ++it) {  // rear by z, front by pitch (secant-free: unit slopes)
+    auto [hr, hf] = heights(z, pitch);
+    z -= hr + defl;
+    auto [hr2, hf2] = heights(z, pitch);
+    (void)hr2;
+    pitch += (hf2 + defl) / p[Info::p("w")];
+  }
+  heights(z, pitch);
+  return x;
+}
+
+// Random states whose tyres are loaded away from the kinks of the normal force: the
+// damping must not cancel more than half the spring force (see finite_differences.hpp).
+BikeSim::State random_loaded_state(std::mt19937& rng, BikeSim& sim) {
+  const auto& p = sim.parameters();
+  Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    BikeSim::State x = random_state(rng, sim);
+    sim.outputs(0, x.data(), y.data());
+    const double springR = -p[Info::p("kzR")] * y[Info::output("heightR")];
+    const double springF = -p[Info::p("kzF")] * y[Info::output("heightF")];
+    if (y[Info::output("FzR")] > 0.5 * springR && y[Info::output("FzF")] > 0.5 * springF &&
+        y[Info::output("FzR")] < 1.5 * springR && y[Info::output("FzF")] < 1.5 * springF)
+      return x;
+  }
+  throw std::runtime_error("no loaded random state found");
+}
+
+}  // namespace
+
+TEST(BicycleJacobians, MatchCentralDifferencesAtRandomValidStates) {
+  BikeSim sim(default_params());
+  std::mt19937 rng(20261213);
+  const auto specs = test::jacobian_specs<Bike>();
+  const std::vector<double> p(sim.parameters().data(), sim.parameters().data() + Bike::kNp);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 12; ++k) {
+    const BikeSim::State x = random_loaded_state(rng, sim);
+    std::vector<double> a(Bike::kNu), in(Bike::kNinputs);
+    for (double& v : a) v = 5 * U(rng);
+    for (double& v : in) v = 20 * U(rng);
+    const auto point = test::point_from_state<Bike>(x.data(), p, a, in);
+    Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+    sim.outputs(0, x.data(), y.data());
+    ASSERT_GT(y[Info::output("FzR")], 0.0);
+    ASSERT_GT(y[Info::output("FzF")], 0.0);
+    for (const auto& s : specs) {
+      const test::JacobianCheck c = test::check_jacobian(s, point);
+      ASSERT_EQ(c.status, 0) << s.kernel;
+      EXPECT_TRUE(c.bad.empty()) << s.kernel << " at state " << k << ":\n" << c.report();
+      worst = std::max(worst, c.worst_ratio);
+    }
+  }
+  RecordProperty("worst_error_over_tolerance", std::to_string(worst));
+}
+
+TEST(BicycleMassMatrix, SymmetricPositiveDefiniteOverRandomStates) {
+  BikeSim sim(default_params());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const auto& p = sim.parameters();
+  for (int k = 0; k < 500; ++k) {
+    // Any orientation (also lying on the ground) and steer angle.
+    Eigen::Quaterniond q(U(rng), U(rng), U(rng), U(rng));
+    q.normalize();
+    double qv[Bike::kNq] = {0, 0, 0.3, q.w(), q.x(), q.y(), q.z(), M_PI * U(rng), 0, 0};
+    Eigen::Matrix<double, Bike::kNu, Bike::kNu> M;
+    ASSERT_EQ(Bike::mass_matrix(0, qv, nullptr, nullptr, nullptr, p.data(), M.data()), 0);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-13 * M.cwiseAbs().maxCoeff());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Bike::kNu, Bike::kNu>> es(M);
+    EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << "state " << k;
+  }
+}
+
+TEST(BicycleSteadyState, ResidualAtRoundOffAndSymmetricLinearisation) {
+  BikeSim sim(default_params());
+  for (double v : {0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0}) {
+    const SteadyState s = upright_steady_state(sim, v);
+    EXPECT_LT(s.residual, 1e-12) << "v = " << v;
+    EXPECT_LE(s.residual, 10 * s.floor) << "v = " << v;
+    const LinearModel lm = linearize_upright(sim, s);
+    // Position in the plane, heading and wheel angles must not enter the dynamics.
+    EXPECT_LT(lm.dropped_column_norm, 1e-12) << "v = " << v;
+    const BicycleEigen e = bicycle_eigen(sim, v);
+    EXPECT_EQ(e.block_coupling, 0.0) << "lateral and in-plane motions couple at v = " << v;
+  }
+}
+
+// Largest error of the four bicycle eigenvalues against the benchmark's Table 2.
+double benchmark_eigen_error(BikeSim& sim) {
+  const CsvTable ref = read_csv(BIKEDYN_DATA_DIR "/reference/meijaard2007_eigenvalues.csv");
+  double err = 0;
+  for (std::size_t k = 0; k < ref.columns[0].size(); ++k) {
+    const double v = ref.columns[ref.column("v")][k];
+    const BicycleEigen e = bicycle_eigen(sim, v);
+    const std::complex<double> w_ref(ref.columns[ref.column("weave_real")][k], ref.columns[ref.column("weave_imag")][k]);
+    const std::complex<double> w = e.weave_oscillatory() ? std::complex<double>(e.weave_real(), std::fabs(e.weave[0].imag()))
+                                                         : std::complex<double>(1e9, 0);
+    err = std::max({err, std::abs(w - w_ref), std::abs(e.capsize - ref.columns[ref.column("capsize")][k]),
+                    std::abs(e.castering - ref.columns[ref.column("castering")][k])});
+  }
+  return err;
+}
+
+TEST(BicycleStiffLimit, ConvergesToTheNoSlipBenchmark) {
+  // Meijaard et al. 2007: v_w = 4.29238253634111, v_c = 6.02426201538837 m/s.
+  const double vw_ref = 4.29238253634111, vc_ref = 6.02426201538837;
+  std::vector<double> eig_err, vw_err, vc_err;
+  const std::vector<double> scales{1e2, 1e3, 1e4, 1e5, 1e6};
+  for (double s : scales) {
+    BikeSim sim(bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), stiffened(default_tyres(), s)));
+    eig_err.push_back(benchmark_eigen_error(sim));
+    const CharacteristicSpeeds cs = characteristic_speeds(sim, 3.5, 7.0, 0.5);
+    vw_err.push_back(std::fabs(cs.weave - vw_ref));
+    vc_err.push_back(std::fabs(cs.capsize - vc_ref));
+    std::printf("stiffness x%-8g max eigenvalue error %.3e, v_w error %.3e, v_c error %.3e\n", s, eig_err.back(),
+                vw_err.back(), vc_err.back());
+  }
+  // The tyre is a penalty on slip: errors fall like 1/s, a factor 10 a decade. Require at
+  // least a factor 5 for each of the four decades.
+  for (std::size_t i = 1; i < scales.size(); ++i) {
+    EXPECT_LT(eig_err[i], 0.2 * eig_err[i - 1]) << "decade " << i;
+    EXPECT_LT(vw_err[i], 0.2 * vw_err[i - 1]) << "decade " << i;
+    EXPECT_LT(vc_err[i], 0.2 * vc_err[i - 1]) << "decade " << i;
+  }
+  // At the stiffest setting the tyred bicycle is the benchmark to 1e-4 in every
+  // eigenvalue of Table 2 (the largest, castering at 10 m/s, is -24.6) and to 1e-6 m/s in
+  // the characteristic speeds.
+  EXPECT_LT(eig_err.back(), 1e-4);
+  EXPECT_LT(vw_err.back(), 1e-6);
+  EXPECT_LT(vc_err.back(), 1e-6);
+}
+
+TEST(BicycleEnergy, NeverIncreasesWhileCoasting) {
+  // Dissipative tyres: constant stiffness (the relaxation springs then store
+  // C sigma alpha^2 / 2 exactly) and no camber thrust, which can do work.
+  BicycleTyres t = default_tyres();
+  t.rear.Cg_per_load = t.front.Cg_per_load = 0.0;
+  SolverOptions so;
+  so.rtol = 1e-11;
+  so.atol = 1e-12;
+  BikeSim sim(bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), t), so);
+  const SteadyState s = upright_steady_state(sim, 5.0);
+  BikeSim::State x = s.x;
+  x[Info::state("wx")] = 0.5;
+  x[Info::state("delta_rate")] = 1.0;
+  const SimulationResult r = sim.run(x, 0.0, 5.0, 0.01);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const int ie = Info::output("energy");
+  double worst_rise = 0;
+  for (std::size_t k = 1; k < r.samples(); ++k) worst_rise = std::max(worst_rise, r.output(k, ie) - r.output(k - 1, ie));
+  // The total is ~2000 J; rtol 1e-11 on states of order 1 leaves energy errors of order
+  // 1e-11 * 2000 J per sample. A rise above 1e-6 J would be a modelling error.
+  EXPECT_LT(worst_rise, 1e-6);
+  EXPECT_LT(r.output(r.samples() - 1, ie), r.output(0, ie) - 1e-3) << "the tyres must dissipate";
+}
+
+TEST(BicycleResponse, SmallPulseAgreesWithTheLinearisedModel) {
+  BikeSim sim(default_params());
+  BicycleScenario sc = bicycle_presets()[1];  // saddle pulse at 4.5 m/s
+  sc.pulses[0].amplitude = 1.0;               // 1 N for 0.1 s: roll ~ 1e-3 rad
+  sc.t_end = 6.0;
+  const auto run = run_scenario(sim, sc);
+  ASSERT_TRUE(run.result.ok()) << run.result.message;
+  const LinearModel lm = linearize_upright(sim, run.start);
+  const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, run.result.t);
+  double peak_roll = 0, peak_rate = 0, err_roll = 0, err_rate = 0;
+  for (std::size_t k = 0; k < run.result.samples(); ++k) {
+    const double roll = run.result.output(k, Info::output("roll"));
+    const double rate = run.result.output(k, Info::output("steer_rate"));
+    peak_roll = std::max(peak_roll, std::fabs(roll));
+    peak_rate = std::max(peak_rate, std::fabs(rate));
+    err_roll = std::max(err_roll, std::fabs(roll - X(k, lm.index("rot_x"))));
+    err_rate = std::max(err_rate, std::fabs(rate - X(k, lm.index("delta_rate"))));
+  }
+  std::printf("peak roll %.3e rad, max difference %.3e; peak steer rate %.3e rad/s, max difference %.3e\n", peak_roll,
+              err_roll, peak_rate, err_rate);
+  ASSERT_GT(peak_roll, 1e-4);
+  // Quadratic terms are of relative size peak amplitude (4e-4 rad) times a coefficient of
+  // order one; the roll output also differs from the small rotation rot_x by the heading
+  // change times the equilibrium pitch (2.5e-3 rad) at second order. Allow 1e-3 of the
+  // peak: a wrong linearisation (a missing term, a wrong sign) is off by order one.
+  EXPECT_LT(err_roll, 1e-3 * peak_roll);
+  EXPECT_LT(err_rate, 1e-3 * peak_rate);
+}
+
+TEST(BicycleResponse, AFallStopsTheRunCleanlyAndKeepsItsResult) {
+  BikeSim sim(default_params());
+  BicycleScenario sc = bicycle_presets()[0];
+  sc.speed = 1.0;  // far below the weave speed: it falls
+  sc.t_end = 20.0;
+  const auto run = run_scenario(sim, sc);
+  EXPECT_TRUE(run.result.ok()) << run.result.message;
+  EXPECT_EQ(run.result.stop, StopKind::kCondition);
+  EXPECT_NE(run.result.message.find("fell over"), std::string::npos) << run.result.message;
+  EXPECT_LT(run.result.t_stop, 20.0);
+  ASSERT_GT(run.result.samples(), 10u);
+  EXPECT_NEAR(std::fabs(run.result.output(run.result.samples() - 1, Info::output("roll"))), M_PI / 4, 1e-6);
+}
+
+TEST(BicycleKernels, FiniteAtRestUprightAndAtZeroSteer) {
+  BikeSim sim(default_params());
+  BikeSim::State x;
+  x.setZero();
+  x[Info::state("qw")] = 1.0;
+  x[Info::state("z")] = sim.parameters()[Info::p("rR")] - 0.005;
+  BikeSim::State xd;
+  BikeSim::Jacobian J;
+  ASSERT_EQ(sim.rhs(0, x.data(), xd.data()), 0) << sim.last_error();
+  ASSERT_EQ(sim.jacobian(0, x.data(), J.data()), 0) << sim.last_error();
+  EXPECT_TRUE(xd.allFinite());
+  EXPECT_TRUE(J.allFinite());
+  Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+  ASSERT_EQ(sim.outputs(0, x.data(), y.data()), 0);
+  EXPECT_TRUE(y.allFinite());
+}
+
+TEST(BicycleParametersFile, TheCrescendoHasWeaveAndCapsizeSpeeds) {
+  const BicycleParameters b = read_bicycle_parameters(BIKEDYN_DATA_DIR "/bicycles/CrescendoBenchmark.txt");
+  BikeSim sim(bicycle_model_parameters<Bike>(b, default_tyres()));
+  const CharacteristicSpeeds cs = characteristic_speeds(sim, 1.0, 10.0, 0.5);
+  EXPECT_TRUE(std::isfinite(cs.weave));
+  EXPECT_GT(cs.weave, 1.0);
+}

@@ -5,6 +5,7 @@ add_library(bikegen_lib STATIC
   core/model.cpp
   mechanics/vector.cpp
   mechanics/kane.cpp
+  mechanics/constraints.cpp
   codegen/expr_graph.cpp
   codegen/c_printer.cpp
   codegen/kernel.cpp
@@ -12,6 +13,7 @@ add_library(bikegen_lib STATIC
   tyre/tyre.cpp
   models/models.cpp
   models/wheel.cpp
+  models/whipple.cpp
   models/bicycle.cpp
 )
 target_include_directories(bikegen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${KAINJOW_MUSTACHE_INCLUDE_DIR})

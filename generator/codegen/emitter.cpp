@@ -152,6 +152,14 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
   data quats = list();
   for (int qi : m.quaternions) quats << data(std::to_string(qi));
   common.set("quaternions", quats);
+  // Sizes of the kinematic constraints: written only for constrained (no-slip) models.
+  common.set("constrained", m.constrained());
+  common.set("nu_independent", std::to_string(r.size(SymbolKind::kSpeed) - m.dependent_speeds));
+  common.set("nu_dependent", std::to_string(m.dependent_speeds));
+  common.set("nholonomic", std::to_string(m.dependent_coordinates.size()));
+  data dependent_q = list();
+  for (int qi : m.dependent_coordinates) dependent_q << data(std::to_string(qi));
+  common.set("dependent_coordinates", dependent_q);
 
   data desc = list();
   for (const auto& l : wrap_words(comment_safe(m.description), 88)) desc << data(l);

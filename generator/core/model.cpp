@@ -1,5 +1,6 @@
 #include "core/model.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace bikegen {
@@ -91,28 +92,49 @@ std::vector<KernelSpec> standard_kernels(const ModelDefinition& m) {
   M.col_names = un;
   KernelArray f = vector_array("forcing", "forcing f: M u' = f", m.forcing, un);
 
+  // Standard kernels the model omits are skipped before their Jacobians are formed.
+  static const char* const kStandard[] = {
+      "mass_matrix", "forcing", "dynamics", "kinematics", "kinematics_jac_q", "kinematics_jac_u",
+      "relaxation", "relaxation_jac_q_u_z", "relaxation_jac_inputs", "forcing_jac_q_u_z",
+      "forcing_jac_inputs", "mass_matrix_times_jac_q", "outputs"};
+  for (const auto& o : m.omitted_kernels)
+    if (std::none_of(std::begin(kStandard), std::end(kStandard), [&](const char* s) { return o == s; }))
+      throw std::logic_error("model " + m.name + ": omitted kernel '" + o + "' is not a standard kernel");
+  const auto wanted = [&](const char* name) { return m.omitted_kernels.count(name) == 0; };
+
   std::vector<KernelSpec> k;
-  k.push_back({"mass_matrix", "Mass matrix M(q) of M u' = f.", {M}, false});
-  k.push_back({"forcing", "Forcing f(t, q, u, z, inputs) of M u' = f.", {f}, false});
-  k.push_back({"dynamics", "Mass matrix and forcing together, sharing their subexpressions.", {M, f}, false});
-  k.push_back({"kinematics", "Coordinate rates q' = N(q) u.",
-               {vector_array("qdot", "q' = N(q) u", m.coordinate_rates, qn)}, false});
-  k.push_back({"kinematics_jac_q", "d(N(q) u)/dq.",
-               {jacobian_array("jac", "d(N u)/dq", m.coordinate_rates, q, qn, qn)}, false});
-  k.push_back({"kinematics_jac_u", "N(q) = d(N(q) u)/du.",
-               {jacobian_array("jac", "N(q)", m.coordinate_rates, u, qn, un)}, false});
-  k.push_back({"relaxation", "Rates of the extra states z' = g(t, q, u, z, inputs).",
-               {vector_array("zdot", "z' = g", m.state_rates, zn)}, false});
-  k.push_back({"relaxation_jac_q_u_z", "dg/d(q, u, z).",
-               {jacobian_array("jac", "dg/d(q,u,z)", m.state_rates, qz, zn, qzn)}, false});
-  k.push_back({"relaxation_jac_inputs", "dg/d(inputs).",
-               {jacobian_array("jac", "dg/d(inputs)", m.state_rates, in, zn, inn)}, false});
-  k.push_back({"forcing_jac_q_u_z", "df/d(q, u, z).",
-               {jacobian_array("jac", "df/d(q,u,z)", m.forcing, qz, un, qzn)}, false});
-  k.push_back({"forcing_jac_inputs", "df/d(inputs).",
-               {jacobian_array("jac", "df/d(inputs)", m.forcing, in, un, inn)}, false});
+  if (wanted("mass_matrix"))
+    k.push_back({"mass_matrix", "Mass matrix M(q) of M u' = f.", {M}, false});
+  if (wanted("forcing"))
+    k.push_back({"forcing", "Forcing f(t, q, u, z, inputs) of M u' = f.", {f}, false});
+  if (wanted("dynamics"))
+    k.push_back({"dynamics", "Mass matrix and forcing together, sharing their subexpressions.", {M, f}, false});
+  if (wanted("kinematics"))
+    k.push_back({"kinematics", "Coordinate rates q' = N(q) u.",
+                 {vector_array("qdot", "q' = N(q) u", m.coordinate_rates, qn)}, false});
+  if (wanted("kinematics_jac_q"))
+    k.push_back({"kinematics_jac_q", "d(N(q) u)/dq.",
+                 {jacobian_array("jac", "d(N u)/dq", m.coordinate_rates, q, qn, qn)}, false});
+  if (wanted("kinematics_jac_u"))
+    k.push_back({"kinematics_jac_u", "N(q) = d(N(q) u)/du.",
+                 {jacobian_array("jac", "N(q)", m.coordinate_rates, u, qn, un)}, false});
+  if (wanted("relaxation"))
+    k.push_back({"relaxation", "Rates of the extra states z' = g(t, q, u, z, inputs).",
+                 {vector_array("zdot", "z' = g", m.state_rates, zn)}, false});
+  if (wanted("relaxation_jac_q_u_z"))
+    k.push_back({"relaxation_jac_q_u_z", "dg/d(q, u, z).",
+                 {jacobian_array("jac", "dg/d(q,u,z)", m.state_rates, qz, zn, qzn)}, false});
+  if (wanted("relaxation_jac_inputs"))
+    k.push_back({"relaxation_jac_inputs", "dg/d(inputs).",
+                 {jacobian_array("jac", "dg/d(inputs)", m.state_rates, in, zn, inn)}, false});
+  if (wanted("forcing_jac_q_u_z"))
+    k.push_back({"forcing_jac_q_u_z", "df/d(q, u, z).",
+                 {jacobian_array("jac", "df/d(q,u,z)", m.forcing, qz, un, qzn)}, false});
+  if (wanted("forcing_jac_inputs"))
+    k.push_back({"forcing_jac_inputs", "df/d(inputs).",
+                 {jacobian_array("jac", "df/d(inputs)", m.forcing, in, un, inn)}, false});
   // d(M(q) a)/dq for a given vector a (the accelerations, when linearising M u' - f).
-  {
+  if (wanted("mass_matrix_times_jac_q")) {
     auto& reg = const_cast<SymbolRegistry&>(r);
     const auto a = reg.auxiliary(static_cast<int>(u.size()));
     std::vector<ex> Ma(u.size(), 0);
@@ -121,8 +143,9 @@ std::vector<KernelSpec> standard_kernels(const ModelDefinition& m) {
     k.push_back({"mass_matrix_times_jac_q", "d(M(q) a)/dq for a caller-given vector a.",
                  {jacobian_array("jac", "d(M a)/dq", Ma, q, un, qn)}, true});
   }
-  k.push_back({"outputs", "Named outputs (see the outputs table).",
-               {vector_array("y", "outputs", out_exprs, out_names)}, false});
+  if (wanted("outputs"))
+    k.push_back({"outputs", "Named outputs (see the outputs table).",
+                 {vector_array("y", "outputs", out_exprs, out_names)}, false});
   for (const auto& e : m.extra_kernels) k.push_back(e);
   return k;
 }

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,17 @@ struct ModelDefinition {
   // Parameter values baked into the "_baked" variant (defaults where not given).
   std::map<std::string, double> baked_parameters;
   bool bake = false;                        // also emit <name>_baked
+
+  // Kinematic constraints of a no-slip model. Speeds are ordered independent first: the last
+  // `dependent_speeds` of them are fixed by velocity constraints A(q) u = 0, and each
+  // holonomic constraint h(q) = 0 fixes the coordinate listed for it. Only these sizes reach
+  // the generated headers; the constraint kernels themselves are extra_kernels.
+  int dependent_speeds = 0;
+  std::vector<int> dependent_coordinates;
+  bool constrained() const { return dependent_speeds > 0 || !dependent_coordinates.empty(); }
+  // Standard kernels that do not apply (e.g. the Jacobians of unconstrained dynamics, for a
+  // constrained model); each must name a standard kernel.
+  std::set<std::string> omitted_kernels;
 };
 
 std::size_t nq(const ModelDefinition& m);

@@ -7,6 +7,7 @@ const std::vector<CatalogueEntry>& catalogue() {
       {"wheel_vcx", make_wheel_vcx},
       {"wheel_vax", make_wheel_vax},
       {"wheel_relax", make_wheel_relax},
+      {"whipple", make_whipple},
       {"bicycle_relax", make_bicycle_relax},
   };
   return entries;

@@ -20,6 +20,7 @@ const std::vector<CatalogueEntry>& catalogue();
 ModelDefinition make_wheel_vcx();
 ModelDefinition make_wheel_vax();
 ModelDefinition make_wheel_relax();
+ModelDefinition make_whipple();
 ModelDefinition make_bicycle_relax();
 
 }  // namespace bikegen::models

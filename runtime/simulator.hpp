@@ -236,6 +236,19 @@ class Simulator {
       check_flag(CVodeSetRootDirection(m, root_dirs_.data()), "CVodeSetRootDirection");
       CVodeSetNoInactiveRootWarn(m);
     }
+    // CVODE allocates its saved copy of the Jacobian (SUNMatClone in cvLsInitialize)
+    // lazily, in the first CVode() call after CVodeInit. One step on the first prepare()
+    // moves that allocation into set-up; starting again from x0 discards the step.
+    if (!cvode_set_up_) {
+      double t = t0;
+      CVode(m, t_stop, y_, &t, CV_ONE_STEP);
+      cvode_set_up_ = true;
+      for (int i = 0; i < kN; ++i) y_.data()[i] = x[i];
+      check_flag(CVodeReInit(m, t0, y_), "CVodeReInit");
+      check_flag(CVodeSetStopTime(m, t_stop), "CVodeSetStopTime");
+      error_[0] = '\0';
+      cvode_message_.clear();
+    }
     t_ = t0;
   }
 
@@ -404,6 +417,7 @@ class Simulator {
   DenseMatrix J_;
   DenseLinearSolver ls_;
   CvodeMemory cv_;
+  bool cvode_set_up_ = false;  // CVODE has taken its first step (and made its allocations)
   double t_ = 0.0;
 
   Eigen::Matrix<double, kNin == 0 ? 1 : kNin, 1> inputs_;

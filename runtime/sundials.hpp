@@ -81,7 +81,8 @@ class DenseLinearSolver {
 
 class CvodeMemory {
  public:
-  explicit CvodeMemory(SUNContext ctx) : mem_(CVodeCreate(CV_BDF, ctx)) {
+  // method: CV_BDF (stiff problems, the default) or CV_ADAMS.
+  explicit CvodeMemory(SUNContext ctx, int method = CV_BDF) : mem_(CVodeCreate(method, ctx)) {
     if (!mem_) throw SundialsError("CVodeCreate failed");
   }
   ~CvodeMemory() { CVodeFree(&mem_); }

@@ -216,11 +216,14 @@ struct EigOptions {
   std::string out = "out";
   bool plot = true, all_modes = false;
   std::string name = "eig_bicycle";
+  std::string model = "tyre";  // tyre, no-slip (whipple_commands.cpp) or both in one plot
 };
 
 int run_eig(const EigOptions& o) {
   if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
     throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
+  if (o.model == "no-slip")
+    return run_no_slip_eig({o.src.bicycle_file, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
   BikeSim sim(o.src.parameters());
   std::cout << fmt::format("Eigenvalues of the bicycle with tyres ({}, tyres: {}{}), {} to {} m/s\n",
                            o.src.bicycle_name(), o.src.tyres().source,
@@ -307,6 +310,11 @@ int run_eig(const EigOptions& o) {
     spec.series.push_back({"weave, imaginary", v, wi, "dashed", 1, "#1f77b4", 2.0});
     spec.series.push_back({"capsize", v, cap, "lines", 1, "#d62728", 2.0});
     spec.series.push_back({"castering", v, cas, "lines", 1, "#2ca02c", 2.0});
+    if (o.model == "both")
+      for (auto& s : no_slip_eigenvalue_series(o.src.bicycle_file, o.v_min, o.v_max, o.dv)) {
+        s.width = 1.0;
+        spec.series.push_back(s);
+      }
     if (!cci.empty()) spec.series.push_back({"capsize-castering pair, imaginary", cci_v, cci, "dashed", 1, "#d62728", 1.5});
     if (o.all_modes) {
       std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> tyre_re, tyre_im;
@@ -376,6 +384,11 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
     c->add_option("--name", o->name, "base name of the output files")->capture_default_str();
     c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("--all-modes", o->all_modes, "plot the tyres' modes too (wide vertical range)");
+    c->add_option("--model", o->model,
+                  "tyre: the bicycle with tyres; no-slip: the Whipple bicycle rolling without slip (benchmark "
+                  "form); both: the two in one plot")
+        ->check(CLI::IsMember({"tyre", "no-slip", "both"}))
+        ->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
     actions.push_back({c, [o]() { return run_eig(*o); }});
   }

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, bikedyn::cli::Action>> actions;
   bikedyn::cli::add_wheel_commands(*simulate, actions);
   bikedyn::cli::add_bicycle_commands(app, *simulate, actions);
+  bikedyn::cli::add_whipple_commands(*simulate, actions);
   CLI11_PARSE(app, argc, argv);
   try {
     for (auto& [cmd, action] : actions)

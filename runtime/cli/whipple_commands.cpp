@@ -1,0 +1,349 @@
+// bikesim simulate whipple, and the no-slip bicycle in bikesim eig: the Whipple bicycle of
+// the benchmark (Meijaard et al. 2007) rolling without slip.
+#include "commands.hpp"
+#include "common.hpp"
+#include "eigen_plot.hpp"
+#include "plot.hpp"
+#include "whipple_bicycle.hpp"
+
+#include <chrono>
+#include <map>
+#include <memory>
+
+namespace bikedyn::cli {
+
+namespace {
+
+BicycleParameters load_bicycle(const std::string& file) {
+  return file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(file);
+}
+std::string bicycle_name(const std::string& file) { return file.empty() ? "benchmark bicycle" : file; }
+
+bool is_benchmark(const BicycleParameters& b) {
+  const BicycleParameters ref = BicycleParameters::benchmark();
+  for (const char* n : BicycleParameters::names())
+    if (std::fabs(b[n] - ref[n]) > 1e-15 * (1.0 + std::fabs(ref[n]))) return false;
+  return true;
+}
+
+// Curves of one sweep in the benchmark paper's style (its Figure 3): the weave's two real
+// roots merging into the real part of its pair, capsize, castering; the weave's imaginary
+// part dashed.
+std::vector<EigenvalueCurve> mode_curves(const BenchmarkEigenvalueCurves& c, const std::string& prefix) {
+  const double nan = std::nan("");
+  EigenvalueCurve w1{prefix + "weave", c.v, {}, false, "#1f77b4"};
+  EigenvalueCurve w2{"", c.v, {}, false, "#1f77b4"};
+  EigenvalueCurve wi{prefix + "weave, imaginary", c.v, {}, true, "#1f77b4"};
+  EigenvalueCurve cap{prefix + "capsize", c.v, {}, false, "#d62728"};
+  EigenvalueCurve cas{prefix + "castering", c.v, {}, false, "#2ca02c"};
+  // Capsize and castering as real parts (solid); where they merge into a pair, its
+  // imaginary part dashed in the capsize colour.
+  EigenvalueCurve cci{prefix + "capsize-castering pair, imaginary", c.v, {}, true, "#d62728"};
+  bool merged = false;
+  for (const auto& m : c.modes) {
+    w1.value.push_back(m.weave[0].real());
+    w2.value.push_back(m.weave[1].real());
+    wi.value.push_back(m.weave_oscillatory() ? m.weave[0].imag() : nan);
+    cap.value.push_back(m.capsize.real());
+    cas.value.push_back(m.castering.real());
+    cci.value.push_back(m.capsize.imag() != 0.0 ? m.capsize.imag() : nan);
+    merged |= m.capsize.imag() != 0.0;
+  }
+  if (merged) return {w1, w2, wi, cap, cas, cci};
+  return {w1, w2, wi, cap, cas};
+}
+
+std::vector<double> speed_grid(double v_min, double v_max, double dv) {
+  std::vector<double> v;
+  const int n = static_cast<int>(std::floor((v_max - v_min) / dv + 0.5));
+  for (int k = 0; k <= n; ++k) v.push_back(std::min(v_max, v_min + k * dv));
+  return v;
+}
+
+void print_speeds(const BenchmarkCharacteristicSpeeds& cs) {
+  auto val = [](double x) { return std::isfinite(x) ? fmt::format("{:.12f}", x) : std::string("none in range"); };
+  std::cout << fmt::format("  v_d = {} m/s  (real weave pair merges; double root {})\n", val(cs.v_d), val(cs.double_root));
+  std::cout << fmt::format("  v_w = {} m/s  (weave speed; weave frequency there {} rad/s)\n", val(cs.v_w),
+                           val(cs.weave_frequency));
+  std::cout << fmt::format("  v_c = {} m/s  (capsize speed)\n", val(cs.v_c));
+  if (std::isfinite(cs.v_w) && std::isfinite(cs.v_c) && cs.self_stable())
+    std::cout << fmt::format("  self-stable from {:.4f} to {:.4f} m/s\n", cs.v_w, cs.v_c);
+}
+
+// ---- simulate whipple ----------------------------------------------------------------------
+
+struct SimulateWhippleOptions {
+  std::string bicycle_file;
+  WhippleStart start;
+  double t_end = 5.0, dt = 0.01;
+  double rtol = 1e-10, atol = 1e-12;
+  bool bdf = false;
+  double max_roll_deg = 80.0;
+  std::string out = "out";
+  bool plot = true;
+};
+
+int run_simulate_whipple(const SimulateWhippleOptions& o) {
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const WhippleSimulator::Params p = whipple_parameters(bicycle);
+  ConstrainedSolverOptions so;
+  so.rtol = o.rtol;
+  so.atol = o.atol;
+  so.adams = !o.bdf;
+  WhippleSimulator sim(p, so);
+  const double lim = o.max_roll_deg * M_PI / 180.0;
+  sim.add_stop({"roll", lim, +1, "the bicycle fell over to the right"});
+  sim.add_stop({"roll", -lim, -1, "the bicycle fell over to the left"});
+  WhippleSimulator::Coordinates q0;
+  WhippleSimulator::Speeds u0;
+  const auto x0 = whipple_start_state(sim, o.start, &q0, &u0);
+  using Info = ModelInfo<WhippleModel>;
+
+  std::cout << fmt::format("No-slip Whipple bicycle ({}), {} m/s, roll {} rad, steer {} rad, roll rate {} rad/s, "
+                           "steer rate {} rad/s, {} s\n",
+                           bicycle_name(o.bicycle_file), o.start.speed, o.start.roll, o.start.steer,
+                           o.start.roll_rate, o.start.steer_rate, o.t_end);
+  std::cout << fmt::format("  start: pitch {:.3e} rad from the holonomic constraint; {} with rtol {:g}, atol {:g}\n",
+                           q0[Info::q("pitch")], o.bdf ? "CVODE BDF" : "CVODE Adams", o.rtol, o.atol);
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationResult r = sim.run(x0, 0.0, o.t_end, o.dt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << fmt::format("  {}: {}\n", r.ok() ? "stopped" : "FAILED", r.message);
+  print_stats(r.stats);
+  std::cout << fmt::format("  wall time {:.4f} s\n", wall);
+
+  // Constraints, energy, and the linearised equations from the same start.
+  const auto energy = output_column(r, "energy");
+  const auto hres = output_column(r, "holonomic_residual");
+  const auto vres = output_column(r, "velocity_constraint_residual");
+  const auto speed = output_column(r, "forward_speed");
+  double max_h = 0, max_v = 0, drift = 0;
+  for (std::size_t k = 0; k < r.samples(); ++k) {
+    max_h = std::max(max_h, hres[k]);
+    max_v = std::max(max_v, vres[k]);
+    drift = std::max(drift, std::fabs(energy[k] - energy[0]));
+  }
+  const BenchmarkMatrices bm = whipple_benchmark_matrices(p);
+  const Eigen::Vector4d xl0(o.start.roll, o.start.steer, o.start.roll_rate, o.start.steer_rate);
+  std::vector<std::vector<double>> lin(4, std::vector<double>(r.samples()));
+  const int iq[4] = {Info::state("roll"), Info::state("steer"), WhippleModel::kNq + Info::u("roll_rate"),
+                     WhippleModel::kNq + Info::u("steer_rate")};
+  double dev[4] = {0, 0, 0, 0}, peak[4] = {0, 0, 0, 0};
+  for (std::size_t k = 0; k < r.samples(); ++k) {
+    const Eigen::Vector4d xl = benchmark_response(bm, o.start.speed, xl0, r.t[k]);
+    for (int i = 0; i < 4; ++i) {
+      lin[i][k] = xl[i];
+      dev[i] = std::max(dev[i], std::fabs(r.state(k, iq[i]) - xl[i]));
+      peak[i] = std::max(peak[i], std::fabs(xl[i]));
+    }
+  }
+  std::cout << fmt::format("  holonomic residual max {:.2e} m; velocity constraint residual max {:.2e} m/s\n", max_h, max_v);
+  std::cout << fmt::format("  energy {:.9f} J at the start, largest change {:.3e} J ({:.2e} relative)\n", energy[0], drift,
+                           drift / std::fabs(energy[0]));
+  std::cout << fmt::format("  forward speed {:.6f} -> {:.6f} m/s\n", speed.front(), speed.back());
+  const char* names[4] = {"roll", "steer", "roll rate", "steer rate"};
+  std::cout << "  nonlinear vs linearised (benchmark form): largest difference / largest linear value\n";
+  for (int i = 0; i < 4; ++i)
+    std::cout << fmt::format("    {:<10} {:.3e} / {:.3e} = {:.2e}\n", names[i], dev[i], peak[i],
+                             peak[i] > 0 ? dev[i] / peak[i] : 0.0);
+
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/whipple";
+  {
+    std::vector<std::string> header{"t"};
+    std::vector<std::vector<double>> cols{r.t};
+    for (int i = 0; i < r.n_state; ++i) {
+      header.push_back(r.state_names[i]);
+      std::vector<double> c(r.samples());
+      for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.state(k, i);
+      cols.push_back(std::move(c));
+    }
+    for (int i = 0; i < r.n_outputs; ++i) {
+      header.push_back(r.output_names[i]);
+      cols.push_back(output_column(r, r.output_names[i]));
+    }
+    const char* lin_names[4] = {"linear_roll", "linear_steer", "linear_roll_rate", "linear_steer_rate"};
+    for (int i = 0; i < 4; ++i) {
+      header.push_back(lin_names[i]);
+      cols.push_back(lin[i]);
+    }
+    write_csv(base + ".csv", header, cols);
+    std::cout << "  wrote " << base << ".csv\n";
+  }
+  if (o.plot) {
+    // Meijaard et al. (2007) Figure 4: roll rate, steer rate and forward speed.
+    std::vector<double> roll_rate(r.samples()), steer_rate(r.samples());
+    for (std::size_t k = 0; k < r.samples(); ++k) {
+      roll_rate[k] = r.state(k, iq[2]);
+      steer_rate[k] = r.state(k, iq[3]);
+    }
+    PlotSpec spec;
+    spec.title = fmt::format("No-slip Whipple bicycle ({}), v = {} m/s, roll rate {} rad/s at t = 0",
+                             bicycle_name(o.bicycle_file), o.start.speed, o.start.roll_rate);
+    spec.xlabel = "time t [s]";
+    spec.ylabel = "roll rate, steer rate [rad/s]";
+    spec.y2label = "forward speed v [m/s]";
+    spec.zero_line = true;
+    spec.series.push_back({"roll rate, nonlinear", r.t, roll_rate, "lines", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"roll rate, linearised", r.t, lin[2], "dashed", 1, "#1f77b4", 1.2});
+    spec.series.push_back({"steer rate, nonlinear", r.t, steer_rate, "lines", 1, "#d62728", 2.0});
+    spec.series.push_back({"steer rate, linearised", r.t, lin[3], "dashed", 1, "#d62728", 1.2});
+    spec.series.push_back({"forward speed (right axis)", r.t, speed, "lines", 2, "#2ca02c", 2.0});
+    std::string why;
+    if (plot_png(spec, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return r.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+// ---- eig ---------------------------------------------------------------------------------
+
+std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_file, double v_min, double v_max,
+                                                  double dv) {
+  const BenchmarkMatrices bm = whipple_benchmark_matrices(load_bicycle(bicycle_file));
+  const auto curves = benchmark_eigenvalue_curves(bm, speed_grid(v_min, v_max, std::min(dv, 0.01)));
+  const BenchmarkCharacteristicSpeeds cs = benchmark_characteristic_speeds(bm, std::max(20.0, v_max));
+  std::cout << "No-slip bicycle (benchmark form, Meijaard et al. 2007), same bicycle:\n";
+  print_speeds(cs);
+  std::vector<PlotSeries> out;
+  // Colours of their own, to tell the no-slip curves from the tyre bicycle's.
+  const std::map<std::string, std::string> colours{{"#1f77b4", "#17becf"}, {"#d62728", "#ff7f0e"}, {"#2ca02c", "#9467bd"}};
+  for (const auto& c : mode_curves(curves, "no slip: "))
+    out.push_back({c.label, c.v, c.value, c.imaginary ? "dashed" : "lines", 1, colours.at(c.color), 1.0});
+  return out;
+}
+
+int run_no_slip_eig(const NoSlipEigOptions& o) {
+  if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
+    throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const BenchmarkMatrices bm = whipple_benchmark_matrices(bicycle);
+  std::cout << fmt::format("Eigenvalues of the no-slip Whipple bicycle ({}), {} to {} m/s\n",
+                           bicycle_name(o.bicycle_file), o.v_min, o.v_max);
+  auto mat = [](const char* name, const Eigen::Matrix2d& m) {
+    std::cout << fmt::format("  {:<3} = [[{:.14f}, {:.14f}], [{:.14f}, {:.14f}]]\n", name, m(0, 0), m(0, 1), m(1, 0),
+                             m(1, 1));
+  };
+  mat("M", bm.M);
+  mat("C1", bm.C1);
+  mat("K0", bm.K0);
+  mat("K2", bm.K2);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto curves = benchmark_eigenvalue_curves(bm, speed_grid(o.v_min, o.v_max, std::min(o.dv, 0.01)));
+  const BenchmarkCharacteristicSpeeds cs = benchmark_characteristic_speeds(bm, std::max(20.0, o.v_max));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_speeds(cs);
+
+  // The benchmark's table of eigenvalues (Meijaard et al. 2007, Table 2), and ours.
+  const bool benchmark = is_benchmark(bicycle);
+  CsvTable ref;
+  if (benchmark) ref = read_csv(BIKEDYN_DATA_DIR "/reference/meijaard2007_eigenvalues.csv");
+  std::cout << "     v    weave real     weave |imag|     capsize          castering\n";
+  double max_err = 0;
+  for (int v = static_cast<int>(std::ceil(o.v_min)); v <= static_cast<int>(std::floor(o.v_max)); ++v) {
+    const BenchmarkModes m = benchmark_modes(bm, v);
+    auto cplx = [](std::complex<double> z) {
+      return z.imag() == 0.0 ? fmt::format("{:15.11f}", z.real()) : fmt::format("{:.6f}{:+.6f}i", z.real(), z.imag());
+    };
+    std::cout << fmt::format("  {:4d}  {:15.11f}  {:15.11f}  {:>15}  {:>15}{}\n", v, m.weave[0].real(),
+                             m.weave_oscillatory() ? m.weave[0].imag() : m.weave[1].real(), cplx(m.capsize),
+                             cplx(m.castering), m.weave_oscillatory() ? "" : "   (weave: two real roots)");
+    if (benchmark)
+      for (std::size_t k = 0; k < ref.columns[0].size(); ++k)
+        if (ref.columns[ref.column("v")][k] == v) {
+          max_err = std::max({max_err, std::fabs(m.weave[0].real() - ref.columns[ref.column("weave_real")][k]),
+                              std::fabs(m.weave[0].imag() - ref.columns[ref.column("weave_imag")][k]),
+                              std::fabs(m.capsize.real() - ref.columns[ref.column("capsize")][k]),
+                              std::fabs(m.castering.real() - ref.columns[ref.column("castering")][k])});
+        }
+  }
+  if (benchmark) std::cout << fmt::format("  largest difference from the benchmark's Table 2: {:.2e}\n", max_err);
+  std::cout << fmt::format("  {} speeds and the characteristic speeds in {:.2f} ms\n", curves.v.size(), 1e3 * wall);
+
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/" + o.name + "_no_slip";
+  {
+    std::vector<std::string> header{"v"};
+    std::vector<std::vector<double>> cols{curves.v};
+    for (int i = 0; i < 4; ++i) {
+      header.push_back(fmt::format("eig{}_real", i + 1));
+      header.push_back(fmt::format("eig{}_imag", i + 1));
+      std::vector<double> re, im;
+      for (const auto& e : curves.eigenvalues) {
+        re.push_back(e[i].real());
+        im.push_back(e[i].imag());
+      }
+      cols.push_back(re);
+      cols.push_back(im);
+    }
+    std::vector<double> w1r, w1i, w2r, w2i, capr, capi, casr, casi;
+    for (const auto& m : curves.modes) {
+      w1r.push_back(m.weave[0].real());
+      w1i.push_back(m.weave[0].imag());
+      w2r.push_back(m.weave[1].real());
+      w2i.push_back(m.weave[1].imag());
+      capr.push_back(m.capsize.real());
+      capi.push_back(m.capsize.imag());
+      casr.push_back(m.castering.real());
+      casi.push_back(m.castering.imag());
+    }
+    for (const char* h : {"weave1_real", "weave1_imag", "weave2_real", "weave2_imag", "capsize_real", "capsize_imag",
+                          "castering_real", "castering_imag"})
+      header.push_back(h);
+    for (auto* c : {&w1r, &w1i, &w2r, &w2i, &capr, &capi, &casr, &casi}) cols.push_back(*c);
+    write_csv(base + ".csv", header, cols);
+    std::cout << "  wrote " << base << ".csv\n";
+  }
+  if (o.plot) {
+    EigenvaluePlot pl;
+    pl.title = fmt::format("No-slip Whipple bicycle ({}): v_w = {:.4f} m/s, v_c = {:.4f} m/s", bicycle_name(o.bicycle_file),
+                           cs.v_w, cs.v_c);
+    pl.curves = mode_curves(curves, "");
+    pl.v_min = o.v_min;
+    pl.v_max = o.v_max;
+    if (benchmark) {
+      const auto& rv = ref.columns[ref.column("v")];
+      pl.reference.push_back({"benchmark (Table 2): weave", rv, ref.columns[ref.column("weave_real")], false, "black"});
+      pl.reference.push_back({"benchmark: weave imaginary", rv, ref.columns[ref.column("weave_imag")], false, "#555555"});
+      pl.reference.push_back({"benchmark: capsize", rv, ref.columns[ref.column("capsize")], false, "#8b0000"});
+      pl.reference.push_back({"benchmark: castering", rv, ref.columns[ref.column("castering")], false, "#006400"});
+    }
+    if (std::isfinite(cs.v_d)) pl.marks.push_back({fmt::format("v_d = {:.4f}", cs.v_d), cs.v_d});
+    if (std::isfinite(cs.v_w)) pl.marks.push_back({fmt::format("v_w = {:.4f}", cs.v_w), cs.v_w});
+    if (std::isfinite(cs.v_c)) pl.marks.push_back({fmt::format("v_c = {:.4f}", cs.v_c), cs.v_c});
+    std::string why;
+    if (plot_eigenvalues(pl, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return 0;
+}
+
+void add_whipple_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+  auto o = std::make_shared<SimulateWhippleOptions>();
+  CLI::App* c = simulate.add_subcommand(
+      "whipple",
+      "The Whipple bicycle rolling without slip (Meijaard et al. 2007 benchmark), from upright straight running "
+      "with a roll-rate perturbation; defaults are the benchmark's Figure 4 case. Compares with the linearised "
+      "equations; writes CSV and a PNG of roll rate, steer rate and forward speed.");
+  c->add_option("--bicycle", o->bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--speed", o->start.speed, "forward speed [m/s]")->capture_default_str();
+  c->add_option("--roll", o->start.roll, "initial roll [rad]")->capture_default_str();
+  c->add_option("--steer", o->start.steer, "initial steer [rad]")->capture_default_str();
+  c->add_option("--roll-rate", o->start.roll_rate, "initial roll rate [rad/s]")->capture_default_str();
+  c->add_option("--steer-rate", o->start.steer_rate, "initial steer rate [rad/s]")->capture_default_str();
+  c->add_option("--t-end", o->t_end, "end time [s]")->capture_default_str();
+  c->add_option("--dt", o->dt, "output interval [s]")->capture_default_str();
+  c->add_option("--rtol", o->rtol, "CVODE relative tolerance")->capture_default_str();
+  c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
+  c->add_flag("--bdf", o->bdf, "CVODE's BDF method instead of Adams-Moulton");
+  c->add_option("--max-roll", o->max_roll_deg, "stop when |roll| exceeds this [deg]")->capture_default_str();
+  c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
+  c->add_flag("!--no-plot", o->plot, "skip the PNG");
+  actions.push_back({c, [o]() { return run_simulate_whipple(*o); }});
+}
+
+}  // namespace bikedyn::cli

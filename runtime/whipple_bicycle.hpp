@@ -1,0 +1,83 @@
+// The no-slip Whipple bicycle (generated/whipple, from generator/models/whipple.cpp) in the
+// runtime: its parameter vector from a BicycleParameters set, the benchmark matrices of
+// Meijaard et al. (2007) eq. (2.1) from the generated kernel, and the initial states of
+// straight running with a perturbation.
+//
+// Axes are the benchmark's (x forward, y right, z down): roll and steer are positive to
+// the right, and the forward speed is v = -rR (pitch rate + rear wheel rate).
+#pragma once
+
+#include "benchmark_linear.hpp"
+#include "bicycle_parameters.hpp"
+#include "constrained_simulator.hpp"
+#include "model_info.hpp"
+
+#include "whipple.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace bikedyn {
+
+using WhippleModel = models::Whipple;
+using WhippleSimulator = ConstrainedSimulator<WhippleModel>;
+
+// The model's parameter vector: every parameter of the model is a BicycleParameters field
+// under the same name.
+inline WhippleSimulator::Params whipple_parameters(const BicycleParameters& b) {
+  WhippleSimulator::Params p;
+  for (int i = 0; i < WhippleModel::kNp; ++i) p[i] = b[WhippleModel::p_names()[i]];
+  return p;
+}
+
+inline BenchmarkMatrices whipple_benchmark_matrices(const WhippleSimulator::Params& p) {
+  BenchmarkMatrices b;
+  if (WhippleModel::benchmark_matrices(0.0, nullptr, nullptr, nullptr, nullptr, p.data(), b.M.data(),
+                                       b.C1.data(), b.K0.data(), b.K2.data()) != 0)
+    throw std::invalid_argument("whipple benchmark_matrices: a matrix entry is not finite for these parameters");
+  b.g = p[ModelInfo<WhippleModel>::p("g")];
+  return b;
+}
+inline BenchmarkMatrices whipple_benchmark_matrices(const BicycleParameters& b) {
+  return whipple_benchmark_matrices(whipple_parameters(b));
+}
+
+// Upright straight running at `speed`, perturbed: the benchmark's Figure 4 case by default
+// (v = 4.6 m/s, roll rate 0.5 rad/s, everything else zero).
+struct WhippleStart {
+  double speed = 4.6;      // forward speed of the rear contact [m/s]
+  double roll = 0.0;       // [rad]
+  double steer = 0.0;      // [rad]
+  double roll_rate = 0.5;  // [rad/s]
+  double steer_rate = 0.0; // [rad/s]
+};
+
+// A consistent state: pitch from the holonomic constraint, the dependent speeds from the
+// velocity constraints, and the rear wheel rate such that the forward speed is exactly
+// `speed` (it depends on the pitch rate, which depends on the rear wheel rate).
+inline WhippleSimulator::State whipple_start_state(WhippleSimulator& sim, const WhippleStart& s,
+                                                   WhippleSimulator::Coordinates* q_out = nullptr,
+                                                   WhippleSimulator::Speeds* u_out = nullptr) {
+  using Info = ModelInfo<WhippleModel>;
+  const double rR = sim.parameters()[Info::p("rR")];
+  WhippleSimulator::Coordinates q = WhippleSimulator::Coordinates::Zero();
+  WhippleSimulator::Speeds u = WhippleSimulator::Speeds::Zero();
+  q[Info::q("roll")] = s.roll;
+  q[Info::q("steer")] = s.steer;
+  u[Info::u("roll_rate")] = s.roll_rate;
+  u[Info::u("steer_rate")] = s.steer_rate;
+  const int rear = Info::u("rear_wheel_rate"), pitch = Info::u("pitch_rate");
+  WhippleSimulator::State x;
+  for (int it = 0; it < 50; ++it) {
+    const double previous = u[rear];
+    u[rear] = -s.speed / rR - u[pitch];
+    x = sim.consistent_state(q, u);
+    if (std::fabs(u[rear] - previous) <= 1e-15 * (1.0 + std::fabs(u[rear]))) break;
+  }
+  if (q_out) *q_out = q;
+  if (u_out) *u_out = u;
+  return x;
+}
+
+}  // namespace bikedyn

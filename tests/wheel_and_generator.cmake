@@ -12,3 +12,24 @@ bikedyn_test(test_allocations SOURCES test_allocations.cpp support/allocation_co
   LIBS bikedyn_runtime ${BIKEDYN_WHEEL_MODEL_LIBS})
 # Function names in the allocation call stacks of a failure.
 target_link_options(test_allocations PRIVATE -rdynamic)
+
+# Golden generated code: a fresh bikegen run equals the committed generated/ byte for
+# byte; two runs in separate processes equal each other.
+add_test(NAME generated_code_matches_a_fresh_generator_run
+  COMMAND ${CMAKE_COMMAND} -DMODE=golden -DBIKEGEN=$<TARGET_FILE:bikegen>
+    -DTEMPLATES=${CMAKE_SOURCE_DIR}/templates -DEXPECTED=${CMAKE_SOURCE_DIR}/generated
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_generated.cmake)
+add_test(NAME generator_output_is_identical_in_two_processes
+  COMMAND ${CMAKE_COMMAND} -DMODE=twice -DBIKEGEN=$<TARGET_FILE:bikegen>
+    -DTEMPLATES=${CMAKE_SOURCE_DIR}/templates
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/twice -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_generated.cmake)
+set_tests_properties(generated_code_matches_a_fresh_generator_run generator_output_is_identical_in_two_processes
+  PROPERTIES TIMEOUT 600)
+
+# Every generated model compiles as C99 (header and sources).
+foreach(m ${BIKEDYN_MODELS})
+  add_test(NAME generated_${m}_compiles_as_c99
+    COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} -DDIR=${CMAKE_SOURCE_DIR}/generated/${m}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/c99/${m} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_as_c.cmake)
+  set_tests_properties(generated_${m}_compiles_as_c99 PROPERTIES TIMEOUT 600)
+endforeach()

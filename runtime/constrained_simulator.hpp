@@ -12,8 +12,9 @@
 //      symbolic inverse of A_dep divides by pivots that vanish on the upright bicycle);
 //   3. eliminates the constraint forces of M u' = f + A^T lambda with the null-space basis
 //      T = [I; -A_dep^-1 A_ind]:  (T^T M T) u_ind' = T^T (f - M [0; A_dep^-1 c]).
-// The Jacobian of this reduced ODE is CVODE's difference quotient; the bicycle is not stiff,
-// so the default method is Adams-Moulton.
+// The Jacobian of this reduced ODE (for the Newton iteration only) is a forward difference
+// quotient into preallocated storage (CVODE's own allocates at every evaluation); the
+// bicycle is not stiff, so the default method is Adams-Moulton.
 #pragma once
 
 #include "model_info.hpp"
@@ -59,7 +60,7 @@ class ConstrainedSimulator {
   static constexpr int kNdiag = 2;
 
   explicit ConstrainedSimulator(const Params& p, ConstrainedSolverOptions opt = {})
-      : p_(p), opt_(opt), y_(kN, ctx_), J_(kN, ctx_), ls_(y_, J_, ctx_),
+      : p_(p), opt_(opt), y_(kN, ctx_), ewt_(kN, ctx_), J_(kN, ctx_), ls_(y_, J_, ctx_),
         cv_(ctx_, opt.adams ? CV_ADAMS : CV_BDF) {
     inputs_.setZero();
     for (int i = 0, k = 0; i < kNq; ++i) {
@@ -71,6 +72,7 @@ class ConstrainedSimulator {
     check_flag(CVodeInit(cv_.get(), &ConstrainedSimulator::rhs_callback, 0.0, y_), "CVodeInit");
     check_flag(CVodeSetUserData(cv_.get(), this), "CVodeSetUserData");
     check_flag(CVodeSetLinearSolver(cv_.get(), ls_, J_), "CVodeSetLinearSolver");
+    check_flag(CVodeSetJacFn(cv_.get(), &ConstrainedSimulator::jac_callback), "CVodeSetJacFn");
     check_flag(CVodeSetErrHandlerFn(cv_.get(), &ConstrainedSimulator::error_callback, this), "CVodeSetErrHandlerFn");
   }
 
@@ -342,6 +344,27 @@ class ConstrainedSimulator {
   static int rhs_callback(double t, N_Vector y, N_Vector ydot, void* ud) {
     return static_cast<ConstrainedSimulator*>(ud)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   }
+  // Forward differences, column by column, with CVODE's step: sqrt(eps) max(|x_j|, 1/w_j)
+  // for the error weights w of the current tolerances.
+  int difference_jacobian(double t, const double* x, const double* fx, double* J) {
+    if (CVodeGetErrWeights(cv_.get(), ewt_) < 0) return -1;
+    const double* w = N_VGetArrayPointer(ewt_);
+    for (int j = 0; j < kN; ++j) xp_[j] = x[j];
+    for (int j = 0; j < kN; ++j) {
+      const double h = 1.4901161193847656e-08 * std::max(std::fabs(x[j]), 1.0 / w[j]);
+      xp_[j] = x[j] + h;
+      const int s = rhs(t, xp_.data(), fp_.data());
+      xp_[j] = x[j];
+      if (s) return s;
+      for (int i = 0; i < kN; ++i) J[j * kN + i] = (fp_[i] - fx[i]) / h;
+    }
+    return 0;
+  }
+
+  static int jac_callback(double t, N_Vector y, N_Vector fy, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+    return static_cast<ConstrainedSimulator*>(ud)->difference_jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy),
+                                                                       SUNDenseMatrix_Data(J));
+  }
   static int root_callback(double t, N_Vector y, double* g, void* ud) {
     auto* s = static_cast<ConstrainedSimulator*>(ud);
     int st = s->outputs(t, N_VGetArrayPointer(y), s->y_root_.data());
@@ -365,7 +388,7 @@ class ConstrainedSimulator {
   std::array<double, kNh> dependent_guess_{};
 
   SunContext ctx_;
-  SerialVector y_;
+  SerialVector y_, ewt_;
   DenseMatrix J_;
   DenseLinearSolver ls_;
   CvodeMemory cv_;
@@ -385,6 +408,7 @@ class ConstrainedSimulator {
   Eigen::Matrix<double, kNi, kNi> Mr_;
   Eigen::Matrix<double, kNi, 1> fr_, ud_;
   Eigen::LLT<Eigen::Matrix<double, kNi, kNi>> llt_;
+  Eigen::Matrix<double, kN, 1> xp_, fp_;
   Eigen::Matrix<double, kNout + kNdiag, 1> y_out_;
   Eigen::Matrix<double, kNout + kNdiag + kNq + kNu, 1> y_root_;
   char error_[256] = {0};

@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -128,16 +129,16 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
     for (int k = 0; k < nk; ++k) x[kappa[k]] = X[4 + k];
     return x;
   };
+  // Every rate must vanish except the ignorable x', thetaR', thetaF'.
+  std::array<bool, Sim::kN> must_vanish;
+  must_vanish.fill(true);
+  for (const char* n : {"x", "thetaR", "thetaF"}) must_vanish[Info::state(n)] = false;
   auto full_residual = [&](const typename Sim::State& x, typename Sim::State& xd) {
     if (sim.rhs(0.0, x.data(), xd.data()) != 0)
       throw std::runtime_error(std::string("steady state: right-hand side failed: ") + sim.last_error());
-    // Every rate must vanish except the ignorable x', thetaR', thetaF'.
     double r = 0;
-    for (int i = 0; i < Sim::kN; ++i) {
-      const std::string n = Info::state_names()[i];
-      if (n == "x" || n == "thetaR" || n == "thetaF") continue;
-      r = std::max(r, std::fabs(xd[i]));
-    }
+    for (int i = 0; i < Sim::kN; ++i)
+      if (must_vanish[i]) r = std::max(r, std::fabs(xd[i]));
     return r;
   };
 
@@ -162,7 +163,7 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
     } else {
       ++stalls;
     }
-    if (stalls >= 3 || res == 0.0) break;
+    if (stalls >= 3 || res == 0.0 || (it > 0 && res <= floor)) break;
     if (sim.jacobian(0.0, x.data(), J.data()) != 0)
       throw std::runtime_error(std::string("steady state: Jacobian failed: ") + sim.last_error());
     // dx/dX (only the entries that depend on X).
@@ -186,6 +187,7 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
     floor = 0;
     for (int i = 0; i < nr; ++i)
       floor = std::max(floor, std::numeric_limits<double>::epsilon() * (Jr.row(i).cwiseAbs() * X.cwiseAbs()).sum());
+    if (res <= floor) break;
     // Least squares: one equation is redundant (the forward force balance follows from
     // the wheels' spin equations without drive torque).
     const Eigen::VectorXd step = Jr.completeOrthogonalDecomposition().solve(-r);

@@ -59,6 +59,7 @@ bool plot_png(const PlotSpec& spec, const std::string& png, std::string* why) {
     const auto& s = spec.series[k];
     std::string style;
     if (s.style == "points") style = "with points pt 7 ps 1.0";
+    else if (s.style == "circles") style = "with points pt 6 ps 1.6 lw 1.5";
     else if (s.style == "dots") style = "with points pt 7 ps 0.4";
     else if (s.style == "dashed") style = fmt::format("with lines dt 2 lw {}", s.width);
     else style = fmt::format("with lines lw {}", s.width);

@@ -10,7 +10,7 @@ namespace bikedyn {
 struct PlotSeries {
   std::string title;
   std::vector<double> x, y;
-  std::string style = "lines";  // "lines", "dashed", "points", "dots"
+  std::string style = "lines";  // "lines", "dashed", "points" (filled), "circles" (open), "dots"
   int axis = 1;                 // 1: left y axis, 2: right y axis
   std::string color;            // gnuplot colour name or "#rrggbb"; empty: automatic
   double width = 2.0;

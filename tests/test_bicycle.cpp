@@ -1,5 +1,6 @@
 // The Whipple bicycle with tyres (bicycle_relax): exact Jacobians, mass matrix, steady
 // state, the stiff-tyre limit against the published benchmark, energy, time responses.
+#include "bicycle_identify.hpp"
 #include "bicycle_modes.hpp"
 #include "bicycle_scenarios.hpp"
 #include "csv.hpp"
@@ -295,4 +296,25 @@ TEST(BicycleParametersFile, TheCrescendoHasWeaveAndCapsizeSpeeds) {
   const CharacteristicSpeeds cs = characteristic_speeds(sim, 1.0, 10.0, 0.5);
   EXPECT_TRUE(std::isfinite(cs.weave));
   EXPECT_GT(cs.weave, 1.0);
+}
+
+TEST(BicycleIdentification, FittedExponentialsRecoverTheLinearisedEigenvalues) {
+  // The paper's route (eq. 19) and the exact linearisation are independent: one uses only
+  // the right-hand side through CVODE, the other only the Jacobian kernels.
+  BikeSim sim(default_params());
+  for (double v : {3.0, 5.0, 6.0, 8.0}) {
+    const IdentifiedModes id = identify_from_pulse(sim, v);
+    ASSERT_TRUE(id.fit.ok) << id.fit.message;
+    const BicycleEigen e = bicycle_eigen(sim, v);
+    const std::complex<double> lin(e.weave[0].real(), std::fabs(e.weave[0].imag()));
+    std::printf("v = %.1f: weave identified %.6f%+.6fi, linearised %.6f%+.6fi\n", v, id.weave.real(), id.weave.imag(),
+                lin.real(), lin.imag());
+    // Amplitudes stay below 0.02 rad, so nonlinear terms shift the fitted rates by less
+    // than ~1e-2 of |lambda| (measured: < 5e-3 at 3 m/s, < 1e-4 above the weave speed).
+    EXPECT_LT(std::abs(id.weave - lin), (v < 4 ? 1e-2 : 1e-3) * std::abs(lin)) << "v = " << v;
+    if (v >= 5) {
+      ASSERT_TRUE(id.capsize_identified) << "v = " << v;
+      EXPECT_NEAR(id.capsize, e.capsize.real(), 1e-3) << "v = " << v;
+    }
+  }
 }

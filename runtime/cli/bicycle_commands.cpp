@@ -1,5 +1,6 @@
 // bikesim simulate bicycle and bikesim eig: time responses and eigenvalues against speed
 // of the Whipple bicycle with tyres.
+#include "bicycle_identify.hpp"
 #include "bicycle_modes.hpp"
 #include "bicycle_scenarios.hpp"
 #include "commands.hpp"
@@ -349,6 +350,109 @@ int run_eig(const EigOptions& o) {
   return 0;
 }
 
+// ---- steady ----------------------------------------------------------------------------
+
+struct SteadyOptions {
+  BicycleSource src;
+  double speed = 5.0;
+};
+
+int run_steady(const SteadyOptions& o) {
+  BikeSim sim(o.src.parameters());
+  const SteadyState s = upright_steady_state(sim, o.speed);
+  std::cout << fmt::format("Upright straight running of the bicycle with tyres ({}) at {} m/s\n", o.src.bicycle_name(),
+                           o.speed);
+  std::cout << fmt::format("  Gauss-Newton on the generated kernels: {} iterations, residual max|x'| = {:.3e} "
+                           "(round-off floor {:.3e})\n",
+                           s.iterations, s.residual, s.floor);
+  Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+  sim.outputs(0, s.x.data(), y.data());
+  std::cout << fmt::format("  pitch {:.6e} rad (nose up), loads rear {:.3f} N, front {:.3f} N\n", s.pitch,
+                           y[ModelInfo<Bike>::output("FzR")], y[ModelInfo<Bike>::output("FzF")]);
+  std::cout << "  state (x = [q, u, z], the initial state for the generated kernels):\n";
+  const auto names = ModelInfo<Bike>::state_names();
+  for (int i = 0; i < BikeSim::kN; ++i) {
+    const char* unit = i < Bike::kNq ? Bike::q_units()[i]
+                       : i < Bike::kNq + Bike::kNu ? Bike::u_units()[i - Bike::kNq]
+                                                   : Bike::z_units()[i - Bike::kNq - Bike::kNu];
+    std::cout << fmt::format("    {:<12} {:>24.17g} {}\n", names[i], s.x[i], unit);
+  }
+  return 0;
+}
+
+// ---- identify --------------------------------------------------------------------------
+
+struct IdentifyCommand {
+  BicycleSource src;
+  IdentifyOptions id;
+  double v_min = 1.0, v_max = 10.0, dv = 1.0;
+  std::string out = "out";
+  bool plot = true;
+};
+
+int run_identify(const IdentifyCommand& o) {
+  BikeSim sim(o.src.parameters());
+  std::cout << fmt::format(
+      "Eigenvalues identified from time responses by fitting eq. (19), bicycle with tyres ({})\n"
+      "  saddle pulse {} N for 0.1 s; roll fitted from {} s after the pulse to {} s or |roll| = {} rad\n",
+      o.src.bicycle_name(), o.id.pulse, o.id.settle, o.id.t_end, o.id.max_roll);
+  std::cout << fmt::format("  {:>5} {:>24} {:>24} {:>12} {:>12} {:>9}\n", "v", "weave identified", "weave linearised",
+                           "capsize id.", "capsize lin.", "rms/sig");
+  std::vector<double> v, wr, wi, cv, cr, lv, lwr, lwi, lc;
+  for (double s = o.v_min; s <= o.v_max + 1e-9; s += o.dv) {
+    const IdentifiedModes id = identify_from_pulse(sim, s, o.id);
+    const BicycleEigen e = bicycle_eigen(sim, s);
+    if (!id.fit.ok) {
+      std::cout << fmt::format("  {:5.2f} not identified: {}\n", s, id.fit.message);
+      continue;
+    }
+    std::cout << fmt::format("  {:5.2f} {:>11.6f} {:+11.6f}i {:>11.6f} {:+11.6f}i {:>12} {:>12.6f} {:9.1e}\n", s,
+                             id.weave.real(), id.weave.imag(), e.weave[0].real(), std::fabs(e.weave[0].imag()),
+                             id.capsize_identified ? fmt::format("{:.6f}", id.capsize) : std::string("(decayed)"),
+                             e.capsize.real(), id.fit.rms_residual / id.fit.rms_signal);
+    v.push_back(s);
+    wr.push_back(id.weave.real());
+    wi.push_back(id.weave.imag());
+    if (id.capsize_identified) {
+      cv.push_back(s);
+      cr.push_back(id.capsize);
+    }
+  }
+  for (double s = std::max(o.v_min, 0.1); s <= o.v_max + 1e-9; s += 0.05) {
+    const BicycleEigen e = bicycle_eigen(sim, s);
+    lv.push_back(s);
+    lwr.push_back(e.weave_real());
+    lwi.push_back(std::fabs(e.weave[0].imag()));
+    lc.push_back(e.capsize.real());
+  }
+  const std::string dir = ensure_dir(o.out);
+  const std::string base = dir + "/identify_bicycle";
+  std::vector<double> crr(v.size(), std::nan(""));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = 0; j < cv.size(); ++j)
+      if (cv[j] == v[i]) crr[i] = cr[j];
+  write_csv(base + ".csv", {"v", "weave_real", "weave_imag", "capsize"}, {v, wr, wi, crr});
+  std::cout << "  wrote " << base << ".csv\n";
+  if (o.plot) {
+    PlotSpec spec;
+    spec.title = "Identified (circles) and linearised (lines) eigenvalues, bicycle with tyres";
+    spec.xlabel = "forward speed v [m/s]";
+    spec.ylabel = "eigenvalue [1/s]";
+    spec.zero_line = true;
+    spec.extra = "set yrange [-10:12]";
+    spec.series.push_back({"weave, linearised", lv, lwr, "lines", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"weave imaginary, linearised", lv, lwi, "dashed", 1, "#1f77b4", 2.0});
+    spec.series.push_back({"capsize, linearised", lv, lc, "lines", 1, "#d62728", 2.0});
+    spec.series.push_back({"weave, identified", v, wr, "circles", 1, "black", 1.0});
+    spec.series.push_back({"weave imaginary, identified", v, wi, "circles", 1, "#555555", 1.0});
+    spec.series.push_back({"capsize, identified", cv, cr, "circles", 1, "#8b0000", 1.0});
+    std::string why;
+    if (plot_png(spec, base + ".png", &why)) std::cout << "  wrote " << base << ".png\n";
+    else std::cerr << "  no plot: " << why << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
@@ -371,6 +475,32 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
     c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
     actions.push_back({c, [o]() { return run_simulate(*o); }});
+  }
+  {
+    auto o = std::make_shared<IdentifyCommand>();
+    CLI::App* c = app.add_subcommand(
+        "identify", "Eigenvalues of the bicycle with tyres identified from simulated saddle-pulse responses by "
+                    "fitting exponentials (eq. 19 of the wheel paper), beside the exact linearisation's.");
+    o->src.add_options(c);
+    c->add_option("--v-min", o->v_min, "lowest speed [m/s]")->capture_default_str();
+    c->add_option("--v-max", o->v_max, "highest speed [m/s]")->capture_default_str();
+    c->add_option("--dv", o->dv, "speed step [m/s]")->capture_default_str();
+    c->add_option("--pulse", o->id.pulse, "saddle force of the 0.1 s pulse [N]")->capture_default_str();
+    c->add_option("--settle", o->id.settle, "start of the fitted window after the pulse [s]")->capture_default_str();
+    c->add_option("--t-end", o->id.t_end, "end of the simulation [s]")->capture_default_str();
+    c->add_option("--max-roll", o->id.max_roll, "end the window where |roll| exceeds this [rad]")->capture_default_str();
+    c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
+    c->add_flag("!--no-plot", o->plot, "skip the PNG");
+    actions.push_back({c, [o]() { return run_identify(*o); }});
+  }
+  {
+    auto o = std::make_shared<SteadyOptions>();
+    CLI::App* c = app.add_subcommand(
+        "steady", "Upright straight running of the bicycle with tyres at a speed: the steady state solved on the "
+                  "generated kernels, with its residual, loads and full state vector.");
+    o->src.add_options(c);
+    c->add_option("--speed", o->speed, "forward speed [m/s]")->capture_default_str();
+    actions.push_back({c, [o]() { return run_steady(*o); }});
   }
   {
     auto o = std::make_shared<EigOptions>();

@@ -117,19 +117,34 @@ ModelDefinition make_whipple() {
   mech::TimeDerivative dt(R, qdot);
 
   // ---- Frames: yaw, roll, pitch (B), steer axis (C), steer (H) -----------------------------
+  // sin(lambda) and cos(lambda) are symbols while deriving and become the functions again
+  // in every emitted expression (`restore`): GiNaC differentiates a function by throwing and
+  // catching an exception at every occurrence, and these two occur everywhere. Nothing
+  // uses sin^2 + cos^2 = 1, so the stand-ins are exact.
+  const GiNaC::realsymbol sl("sin_lambda"), cl("cos_lambda");
+  GiNaC::exmap restore_map{{sl, sin(lambda)}, {cl, cos(lambda)}};
+  auto restore = [&](const ex& e) { return e.subs(restore_map, GiNaC::subs_options::no_pattern); };
+  auto restore_all = [&](std::vector<ex> v) {
+    for (auto& e : v) e = restore(e);
+    return v;
+  };
+  Mat3 Ry = Mat3::identity();  // rotation by lambda about y
+  Ry(0, 0) = cl;
+  Ry(0, 2) = sl;
+  Ry(2, 0) = -sl;
+  Ry(2, 2) = cl;
   Frame N("N");
   Frame Y("Y", N, mech::rotation_z(yaw), Vec3(0, 0, yaw_rate));
   Frame A("A", Y, mech::rotation_x(roll), Vec3(roll_rate, 0, 0));
   Frame B("B", A, mech::rotation_y(pitch), Vec3(0, pitch_rate, 0));
   // C's z axis is the steer axis, pointing down and forward: (sin lambda, 0, cos lambda) in B.
-  Frame C("C", B, mech::rotation_y(lambda), Vec3(0, 0, 0));
+  Frame C("C", B, Ry, Vec3(0, 0, 0));
   Frame H("H", C, mech::rotation_z(steer), Vec3(0, 0, steer_rate));
 
   // ---- Geometry of the reference configuration (B axes, origin at the rear contact) --------
   // The steer axis meets the road at (w + c, 0, 0). S is the foot on it of the front wheel
   // centre (w, 0, -rF): a point of both B and H. The front wheel centre lies d3 = rF sin
   // lambda - c cos lambda ahead of S along H's x axis (the fork offset).
-  const ex sl = sin(lambda), cl = cos(lambda);
   const ex along = -(c * sl + rF * cl);  // (front centre - steer axis ground point) . axis
   const Vec3 S_ref(w + c + along * sl, 0, along * cl);
   const Vec3 rear_centre_to_S = S_ref - Vec3(0, 0, -rR);
@@ -137,10 +152,9 @@ ModelDefinition make_whipple() {
   const ex d3 = rF * sl - c * cl;
   const Vec3 S_to_front_centre(d3, 0, 0);  // in H
   // H's centre of mass from S, in H (= C at zero steer): R_y(lambda)^T ((xH, 0, zH) - S_ref).
-  const Vec3 S_to_H = mech::transpose(mech::rotation_y(lambda)) * (Vec3(xH, 0, zH) - S_ref);
+  const Vec3 S_to_H = mech::transpose(Ry) * (Vec3(xH, 0, zH) - S_ref);
   // Inertias about the centres of mass: B's in B, H's rotated into H's axes (constant there).
   const Mat3 I_B = symmetric_xz(IBxx, IByy, IBzz, IBxz);
-  const Mat3 Ry = mech::rotation_y(lambda);
   const Mat3 I_H = mech::transpose(Ry) * symmetric_xz(IHxx, IHyy, IHzz, IHxz) * Ry;
 
   // ---- Velocities by the two-point theorem, from the rear contact (at rest) ---------------
@@ -236,30 +250,42 @@ ModelDefinition make_whipple() {
   op.coordinates = {R.by_name("roll").index, R.by_name("steer").index};
   op.speeds = {R.by_name("roll_rate").index, R.by_name("steer_rate").index};
   op.check_values = R.parameter_values();
+  op.check_values[sl] = std::sin(bm.lambda);
+  op.check_values[cl] = std::cos(bm.lambda);
   op.check_values[v] = 3.7;  // any speed: the checks hold at every speed
   const mech::SecondOrderForm lin = mech::linearise_steady_motion(sys, op);
+  const unsigned kPlain = GiNaC::subs_options::no_pattern;
+  const GiNaC::exmap at_rest{{v, 0}};
   std::vector<ex> M1, C1, K0, K2;  // column-major for the kernel arrays
   for (std::size_t j = 0; j < 2; ++j)
     for (std::size_t i = 0; i < 2; ++i) {
       const std::size_t ij = i * 2 + j;
       M1.push_back(lin.M[ij]);
-      C1.push_back(lin.C[ij].diff(v).subs(v == 0));
-      K0.push_back(lin.K[ij].diff(GiNaC::ex_to<GiNaC::symbol>(g)).subs(v == 0));
-      K2.push_back((lin.K[ij].diff(v, 2) / 2).subs(v == 0));
+      C1.push_back(lin.C[ij].diff(v).subs(at_rest, kPlain));
+      K0.push_back(lin.K[ij].diff(GiNaC::ex_to<GiNaC::symbol>(g)).subs(at_rest, kPlain));
+      K2.push_back((lin.K[ij].diff(v, 2) / 2).subs(at_rest, kPlain));
     }
   // The benchmark form must hold exactly: C = v C1, K = g K0 + v^2 K2 at other speeds too.
-  for (double vv : {0.0, 1.3, 7.9}) {
-    GiNaC::exmap at = R.parameter_values();
-    at[v] = vv;
+  // The parameters are substituted once; what remains is a polynomial in v.
+  {
+    GiNaC::exmap numbers = op.check_values;
+    numbers.erase(v);
+    auto num = [&](const ex& e) { return e.subs(numbers, kPlain).evalf(); };
     for (std::size_t j = 0; j < 2; ++j)
       for (std::size_t i = 0; i < 2; ++i) {
         const std::size_t ij = i * 2 + j, ji = j * 2 + i;
-        const ex gC = (lin.C[ij] - v * C1[ji]).subs(at).evalf();
-        const ex gK = (lin.K[ij] - g * K0[ji] - v * v * K2[ji]).subs(at).evalf();
-        if (std::fabs(GiNaC::ex_to<GiNaC::numeric>(gC).to_double()) > 1e-9 ||
-            std::fabs(GiNaC::ex_to<GiNaC::numeric>(gK).to_double()) > 1e-9)
-          throw std::logic_error("whipple: the linearised equations are not of the benchmark form "
-                                 "M q'' + v C1 q' + (g K0 + v^2 K2) q");
+        const ex Cv = num(lin.C[ij]), Kv = num(lin.K[ij]), c1 = num(C1[ji]), k0 = num(K0[ji]), k2 = num(K2[ji]);
+        const ex gv = num(g);
+        for (double vv : {0.0, 1.3, 7.9}) {
+          const GiNaC::exmap at{{v, vv}};
+          const ex dC = (Cv - vv * c1).subs(at, kPlain).evalf();
+          const ex dK = (Kv - gv * k0 - vv * vv * k2).subs(at, kPlain).evalf();
+          if (!GiNaC::is_a<GiNaC::numeric>(dC) || !GiNaC::is_a<GiNaC::numeric>(dK) ||
+              std::fabs(GiNaC::ex_to<GiNaC::numeric>(dC).to_double()) > 1e-9 ||
+              std::fabs(GiNaC::ex_to<GiNaC::numeric>(dK).to_double()) > 1e-9)
+            throw std::logic_error("whipple: the linearised equations are not of the benchmark form "
+                                   "M q'' + v C1 q' + (g K0 + v^2 K2) q");
+        }
       }
   }
 
@@ -287,9 +313,9 @@ ModelDefinition make_whipple() {
       "rate); pitch is the dependent coordinate.";
   def.source_file = "generator/models/whipple.cpp";
   def.symbols = reg;
-  def.mass_matrix = sys.mass_matrix;
-  def.forcing = sys.forcing;
-  def.coordinate_rates = qdot;
+  def.mass_matrix = restore_all(sys.mass_matrix);
+  def.forcing = restore_all(sys.forcing);
+  def.coordinate_rates = restore_all(qdot);
   def.dependent_speeds = 3;
   def.dependent_coordinates = {kPitch};
   // Unconstrained Jacobians and relaxation do not apply; the runtime eliminates the
@@ -319,16 +345,16 @@ ModelDefinition make_whipple() {
   }();
   const std::vector<std::string> rows{"front_contact_velocity_hx", "front_contact_velocity_hy",
                                       "front_contact_velocity_hz"};
-  const std::vector<ex> Acm = mech::constraint_matrix(velocity_rows, sys.u);
-  const std::vector<ex> bias = mech::constraint_bias(dt, velocity_rows);
+  const std::vector<ex> Acm = restore_all(mech::constraint_matrix(velocity_rows, sys.u));
+  const std::vector<ex> bias = restore_all(mech::constraint_bias(dt, velocity_rows));
 
   codegen::KernelArray Aarr{"A", "velocity constraint matrix A(q): A u = 0", 3, 6, Acm, rows, un};
   codegen::KernelArray carr{"bias", "c(q, u) of A u' + c = 0", 3, 1, bias, rows, {}};
-  codegen::KernelArray Marr{"mass_matrix", "mass matrix M(q) over all speeds", 6, 6, sys.mass_matrix, un, un};
-  codegen::KernelArray farr{"forcing", "forcing f(q, u, inputs) without constraint forces", 6, 1, sys.forcing, un, {}};
-  codegen::KernelArray harr{"h", "holonomic constraint h(q): front contact height", 1, 1, {holonomic}, {"h"}, {}};
-  const codegen::KernelArray hjac =
-      jacobian_array("jac", "dh/dq", {holonomic}, sys.q, {"h"}, qn);
+  codegen::KernelArray Marr{"mass_matrix", "mass matrix M(q) over all speeds", 6, 6, def.mass_matrix, un, un};
+  codegen::KernelArray farr{"forcing", "forcing f(q, u, inputs) without constraint forces", 6, 1, def.forcing, un, {}};
+  codegen::KernelArray harr{"h", "holonomic constraint h(q): front contact height", 1, 1, {restore(holonomic)}, {"h"}, {}};
+  codegen::KernelArray hjac = jacobian_array("jac", "dh/dq", {holonomic}, sys.q, {"h"}, qn);
+  hjac.entries = restore_all(hjac.entries);
   const std::vector<std::string> lat{"roll", "steer"};
   def.extra_kernels = {
       {"velocity_constraint", "Velocity constraint matrix A(q) of A u = 0 (columns: all speeds).", {Aarr}, false},
@@ -341,10 +367,10 @@ ModelDefinition make_whipple() {
       {"holonomic_jac_q", "dh/dq, row vector over the coordinates.", {hjac}, false},
       {"benchmark_matrices",
        "M, C1, K0, K2 of Meijaard et al. (2007) eq. (2.1) for q = (roll, steer), functions of p only.",
-       {{"M", "mass matrix", 2, 2, M1, lat, lat},
-        {"C1", "velocity matrix per unit speed", 2, 2, C1, lat, lat},
-        {"K0", "stiffness per unit gravity", 2, 2, K0, lat, lat},
-        {"K2", "stiffness per unit speed squared", 2, 2, K2, lat, lat}},
+       {{"M", "mass matrix", 2, 2, restore_all(M1), lat, lat},
+        {"C1", "velocity matrix per unit speed", 2, 2, restore_all(C1), lat, lat},
+        {"K0", "stiffness per unit gravity", 2, 2, restore_all(K0), lat, lat},
+        {"K2", "stiffness per unit speed squared", 2, 2, restore_all(K2), lat, lat}},
        false},
   };
   def.outputs = {
@@ -355,6 +381,7 @@ ModelDefinition make_whipple() {
       {"potential_energy", "J", "gravitational potential energy (zero with every centre of mass on the road)", potential},
       {"energy", "J", "total energy, conserved without inputs", kinetic + potential},
   };
+  for (auto& o : def.outputs) o.expr = restore(o.expr);
   return def;
 }
 

@@ -231,7 +231,7 @@ int bicycle_relax_relaxation_jac_inputs(double t, const double* q, const double*
 
 /* df/d(q, u, z).
  *   jac: 9 x 23
- *   5876 operations after CSE. */
+ *   5875 operations after CSE. */
 int bicycle_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 5876 (2405 add, 3369 mul, 6 div, 80 neg, 12 call,
+ * Operations: 5875 (2405 add, 3369 mul, 6 div, 79 neg, 12 call,
  * 4 branch); 1086 temporaries. */
 int bicycle_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {

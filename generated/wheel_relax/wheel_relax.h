@@ -123,14 +123,14 @@ int wheel_relax_mass_matrix(double t, const double* q, const double* u, const do
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
  *   forcing: 6 x 1
- *   148 operations after CSE. */
+ *   147 operations after CSE. */
 int wheel_relax_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing);
 
 /* Mass matrix and forcing together, sharing their subexpressions.
  *   mass_matrix: 6 x 6, may be NULL
  *   forcing: 6 x 1, may be NULL
- *   148 operations after CSE. */
+ *   147 operations after CSE. */
 int wheel_relax_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing);
 
@@ -172,7 +172,7 @@ int wheel_relax_relaxation_jac_inputs(double t, const double* q, const double* u
 
 /* df/d(q, u, z).
  *   jac: 6 x 15
- *   1220 operations after CSE. */
+ *   1218 operations after CSE. */
 int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
- * Operations: 148 (42 add, 97 mul, 1 div, 4 neg, 3 call,
+ * Operations: 147 (42 add, 97 mul, 1 div, 3 neg, 3 call,
  * 1 branch); 39 temporaries. */
 int wheel_relax_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing) {

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 1220 (394 add, 788 mul, 3 div, 29 neg, 4 call,
+ * Operations: 1218 (394 add, 788 mul, 3 div, 27 neg, 4 call,
  * 2 branch); 301 temporaries. */
 int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {

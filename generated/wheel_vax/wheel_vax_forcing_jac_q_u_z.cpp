@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 1672 (567 add, 1039 mul, 7 div, 50 neg, 6 call,
+ * Operations: 1669 (567 add, 1039 mul, 7 div, 47 neg, 6 call,
  * 3 branch); 395 temporaries. */
 int wheel_vax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {

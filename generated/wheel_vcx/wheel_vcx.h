@@ -170,7 +170,7 @@ int wheel_vcx_relaxation_jac_inputs(double t, const double* q, const double* u, 
 
 /* df/d(q, u, z).
  *   jac: 6 x 13
- *   2306 operations after CSE. */
+ *   2305 operations after CSE. */
 int wheel_vcx_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 2306 (812 add, 1426 mul, 7 div, 51 neg, 7 call,
+ * Operations: 2305 (812 add, 1426 mul, 7 div, 50 neg, 7 call,
  * 3 branch); 525 temporaries. */
 int wheel_vcx_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {

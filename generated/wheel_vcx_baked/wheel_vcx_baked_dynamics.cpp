@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Mass matrix and forcing together, sharing their subexpressions.
- * Operations: 271 (79 add, 178 mul, 3 div, 6 neg, 4 call,
+ * Operations: 270 (79 add, 178 mul, 3 div, 5 neg, 4 call,
  * 1 branch); 67 temporaries. */
 int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing) {

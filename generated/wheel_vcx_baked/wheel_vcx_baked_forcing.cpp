@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
- * Operations: 271 (79 add, 178 mul, 3 div, 6 neg, 4 call,
+ * Operations: 270 (79 add, 178 mul, 3 div, 5 neg, 4 call,
  * 1 branch); 67 temporaries. */
 int wheel_vcx_baked_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing) {

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* df/d(q, u, z).
- * Operations: 2169 (766 add, 1363 mul, 6 div, 26 neg, 5 call,
+ * Operations: 2168 (766 add, 1363 mul, 6 div, 25 neg, 5 call,
  * 3 branch); 501 temporaries. */
 int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Named outputs (see the outputs table).
- * Operations: 240 (73 add, 152 mul, 3 div, 5 neg, 6 call,
+ * Operations: 239 (73 add, 152 mul, 3 div, 4 neg, 6 call,
  * 1 branch); 62 temporaries. */
 int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y) {

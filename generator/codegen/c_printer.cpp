@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -228,7 +229,8 @@ class Printer {
     std::string s;
     if (pos.empty()) {
       s = "-" + neg[0];
-      ++ops->neg;
+      // "-2.0*x" negates the literal, which the compiler folds; only "-x" is an operation.
+      if (!std::isdigit(static_cast<unsigned char>(neg[0][0]))) ++ops->neg;
       neg.erase(neg.begin());
     } else {
       s = pos[0];

@@ -33,3 +33,7 @@ foreach(m ${BIKEDYN_MODELS})
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/c99/${m} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_as_c.cmake)
   set_tests_properties(generated_${m}_compiles_as_c99 PROPERTIES TIMEOUT 600)
 endforeach()
+
+bikedyn_test(test_codegen SOURCES test_codegen.cpp LIBS bikegen_lib)
+bikedyn_test(test_parameters SOURCES test_parameters.cpp LIBS bikedyn_runtime)
+target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

@@ -228,6 +228,7 @@ class ConstrainedSimulator {
       CVodeSetNoInactiveRootWarn(m);
     }
     t_ = t0;
+    fd_rhs_evals_ = 0;
   }
   int advance(double t_out) { return CVode(cv_.get(), t_out, y_, &t_, CV_NORMAL); }
   double time() const { return t_; }
@@ -239,7 +240,7 @@ class ConstrainedSimulator {
     CVodeGetNumSteps(m, &s.steps);
     CVodeGetNumRhsEvals(m, &s.rhs_evals);
     CVodeGetNumJacEvals(m, &s.jac_evals);
-    CVodeGetNumLinRhsEvals(m, &s.fd_rhs_evals);
+    s.fd_rhs_evals = fd_rhs_evals_;  // the difference Jacobian is this class's own
     CVodeGetNumErrTestFails(m, &s.error_test_fails);
     CVodeGetNumNonlinSolvIters(m, &s.newton_iters);
     CVodeGetNumNonlinSolvConvFails(m, &s.newton_conv_fails);
@@ -354,6 +355,7 @@ class ConstrainedSimulator {
       const double h = 1.4901161193847656e-08 * std::max(std::fabs(x[j]), 1.0 / w[j]);
       xp_[j] = x[j] + h;
       const int s = rhs(t, xp_.data(), fp_.data());
+      ++fd_rhs_evals_;
       xp_[j] = x[j];
       if (s) return s;
       for (int i = 0; i < kN; ++i) J[j * kN + i] = (fp_[i] - fx[i]) / h;
@@ -393,6 +395,7 @@ class ConstrainedSimulator {
   DenseLinearSolver ls_;
   CvodeMemory cv_;
   double t_ = 0.0;
+  long fd_rhs_evals_ = 0;
 
   Eigen::Matrix<double, kNin == 0 ? 1 : kNin, 1> inputs_;
   Coordinates q_ = Coordinates::Zero(), qdot_;

@@ -118,10 +118,10 @@ class Simulator {
     const double* u = x + kNq;
     const double* z = x + kNq + kNu;
     inputs_at(t, x, inputs_.data());
-    int s = Model::kinematics(t, q, u, z, inputs_.data(), p_.data(), xdot);
-    if (s) return fail(s, t, "kinematics");
-    s = Model::dynamics(t, q, u, z, inputs_.data(), p_.data(), M_.data(), f_.data());
-    if (s) return fail(s, t, "mass matrix or forcing");
+    // One fused kernel: M, f, q' and z' (kinematics and relaxation written in place).
+    int s = Model::step_terms(t, q, u, z, inputs_.data(), p_.data(), M_.data(), f_.data(), xdot,
+                              kNz > 0 ? xdot + kNq + kNu : nullptr);
+    if (s) return fail(s, t, "step terms (M, f, q', z')");
     llt_.compute(M_);
     if (llt_.info() != Eigen::Success) {
       std::snprintf(error_, sizeof error_, "mass matrix not positive definite at t = %.9g", t);
@@ -129,10 +129,6 @@ class Simulator {
     }
     a_ = llt_.solve(f_);
     for (int i = 0; i < kNu; ++i) xdot[kNq + i] = a_[i];
-    if constexpr (kNz > 0) {
-      s = Model::relaxation(t, q, u, z, inputs_.data(), p_.data(), xdot + kNq + kNu);
-      if (s) return fail(s, t, "relaxation rates");
-    }
     return 0;
   }
 
@@ -148,21 +144,15 @@ class Simulator {
     const double* q = x;
     const double* u = x + kNq;
     const double* z = x + kNq + kNu;
-    s = Model::kinematics_jac_q(t, q, u, z, inputs_.data(), p_.data(), Kq_.data());
-    s = s ? s : Model::kinematics_jac_u(t, q, u, z, inputs_.data(), p_.data(), Ku_.data());
-    s = s ? s : Model::forcing_jac_q_u_z(t, q, u, z, inputs_.data(), p_.data(), Fx_.data());
-    s = s ? s : Model::mass_matrix_times_jac_q(t, q, u, z, inputs_.data(), p_.data(), a_.data(), Maq_.data());
-    if (s) return fail(s, t, "Jacobian");
+    s = Model::step_jacobians(t, q, u, z, inputs_.data(), p_.data(), a_.data(), Kq_.data(), Ku_.data(),
+                              Fx_.data(), kNz > 0 ? Gx_.data() : nullptr, Maq_.data());
+    if (s) return fail(s, t, "step Jacobians");
     Jm.setZero();
     Jm.template block<kNq, kNq>(0, 0) = Kq_;
     Jm.template block<kNq, kNu>(0, kNq) = Ku_;
     Fx_.template leftCols<kNq>() -= Maq_;
     Jm.template middleRows<kNu>(kNq) = llt_.solve(Fx_);
-    if constexpr (kNz > 0) {
-      s = Model::relaxation_jac_q_u_z(t, q, u, z, inputs_.data(), p_.data(), Gx_.data());
-      if (s) return fail(s, t, "relaxation Jacobian");
-      Jm.template bottomRows<kNz>() = Gx_;
-    }
+    if constexpr (kNz > 0) Jm.template bottomRows<kNz>() = Gx_;
     return 0;
   }
 

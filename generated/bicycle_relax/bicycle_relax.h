@@ -253,6 +253,25 @@ int bicycle_relax_mass_matrix_times_jac_q(double t, const double* q, const doubl
 int bicycle_relax_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y);
 
+/* M, f, q' and z' of one right-hand side, sharing their subexpressions.
+ *   mass_matrix: 9 x 9, may be NULL
+ *   forcing: 9 x 1, may be NULL
+ *   qdot: 10 x 1, may be NULL
+ *   zdot: 4 x 1, may be NULL
+ *   1642 operations after CSE. */
+int bicycle_relax_step_terms(double t, const double* q, const double* u, const double* z,
+    const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot);
+
+/* d(N u)/dq, N, df/d(q,u,z), dg/d(q,u,z) and d(M a)/dq of one Jacobian, sharing their subexpressions.
+ *   kinematics_jac_q: 10 x 10, may be NULL
+ *   kinematics_jac_u: 10 x 9, may be NULL
+ *   forcing_jac: 9 x 23, may be NULL
+ *   relaxation_jac: 4 x 23, may be NULL
+ *   mass_matrix_times_jac_q: 9 x 10, may be NULL
+ *   8934 operations after CSE. */
+int bicycle_relax_step_jacobians(double t, const double* q, const double* u, const double* z,
+    const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q);
+
 /* Rider-head point motion in rear-frame axes (x forward, y left, z up) for accelerations u' = a: acceleration [m/s^2] (0-2), specific force = acceleration - gravity (3-5), angular velocity [rad/s] (6-8), angular acceleration [rad/s^2] (9-11).
  *   head: 12 x 1
  *   50 operations after CSE. */

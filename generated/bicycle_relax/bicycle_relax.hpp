@@ -73,6 +73,14 @@ struct BicycleRelax {
       const double* inputs, const double* p, double* y) {
     return bicycle_relax_outputs(t, q, u, z, inputs, p, y);
   }
+  static int step_terms(double t, const double* q, const double* u, const double* z,
+      const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot) {
+    return bicycle_relax_step_terms(t, q, u, z, inputs, p, mass_matrix, forcing, qdot, zdot);
+  }
+  static int step_jacobians(double t, const double* q, const double* u, const double* z,
+      const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q) {
+    return bicycle_relax_step_jacobians(t, q, u, z, inputs, p, a, kinematics_jac_q, kinematics_jac_u, forcing_jac, relaxation_jac, mass_matrix_times_jac_q);
+  }
   static int head_motion(double t, const double* q, const double* u, const double* z,
       const double* inputs, const double* p, const double* a, double* head) {
     return bicycle_relax_head_motion(t, q, u, z, inputs, p, a, head);

@@ -13,6 +13,8 @@ add_library(bikedyn_model_bicycle_relax STATIC
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_forcing_jac_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_mass_matrix_times_jac_q.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_step_terms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_head_motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_tables.cpp
 )

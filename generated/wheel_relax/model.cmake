@@ -13,6 +13,8 @@ add_library(bikedyn_model_wheel_relax STATIC
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_forcing_jac_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_mass_matrix_times_jac_q.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_step_terms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_tables.cpp
 )
 target_include_directories(bikedyn_model_wheel_relax PUBLIC ${CMAKE_CURRENT_LIST_DIR})

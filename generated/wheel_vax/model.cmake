@@ -13,6 +13,8 @@ add_library(bikedyn_model_wheel_vax STATIC
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_forcing_jac_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_mass_matrix_times_jac_q.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_step_terms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vax_tables.cpp
 )
 target_include_directories(bikedyn_model_wheel_vax PUBLIC ${CMAKE_CURRENT_LIST_DIR})

@@ -192,6 +192,25 @@ int wheel_vax_mass_matrix_times_jac_q(double t, const double* q, const double* u
 int wheel_vax_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y);
 
+/* M, f, q' and z' of one right-hand side, sharing their subexpressions.
+ *   mass_matrix: 6 x 6, may be NULL
+ *   forcing: 6 x 1, may be NULL
+ *   qdot: 7 x 1, may be NULL
+ *   zdot: 0 x 1, may be NULL
+ *   204 operations after CSE. */
+int wheel_vax_step_terms(double t, const double* q, const double* u, const double* z,
+    const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot);
+
+/* d(N u)/dq, N, df/d(q,u,z), dg/d(q,u,z) and d(M a)/dq of one Jacobian, sharing their subexpressions.
+ *   kinematics_jac_q: 7 x 7, may be NULL
+ *   kinematics_jac_u: 7 x 6, may be NULL
+ *   forcing_jac: 6 x 13, may be NULL
+ *   relaxation_jac: 0 x 13, may be NULL
+ *   mass_matrix_times_jac_q: 6 x 7, may be NULL
+ *   1681 operations after CSE. */
+int wheel_vax_step_jacobians(double t, const double* q, const double* u, const double* z,
+    const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q);
+
 /* Tables, each with one entry per variable followed by a NULL (or 0.0) sentinel. */
 extern const char* const wheel_vax_q_names[];
 extern const char* const wheel_vax_q_units[];

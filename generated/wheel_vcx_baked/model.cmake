@@ -13,6 +13,8 @@ add_library(bikedyn_model_wheel_vcx_baked STATIC
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_forcing_jac_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_mass_matrix_times_jac_q.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_step_terms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_baked_tables.cpp
 )
 target_include_directories(bikedyn_model_wheel_vcx_baked PUBLIC ${CMAKE_CURRENT_LIST_DIR})

@@ -146,6 +146,29 @@ std::vector<KernelSpec> standard_kernels(const ModelDefinition& m) {
   if (wanted("outputs"))
     k.push_back({"outputs", "Named outputs (see the outputs table).",
                  {vector_array("y", "outputs", out_exprs, out_names)}, false});
+  // The integrator's hot path, fused: one call gives everything a right-hand side needs,
+  // one call everything its Jacobian needs, with their subexpressions shared (the tyre's
+  // contact geometry enters f, g and all their derivatives).
+  if (!m.constrained()) {
+    KernelArray qd = vector_array("qdot", "q' = N(q) u", m.coordinate_rates, qn);
+    KernelArray zd = vector_array("zdot", "z' = g", m.state_rates, zn);
+    k.push_back({"step_terms", "M, f, q' and z' of one right-hand side, sharing their subexpressions.",
+                 {M, f, qd, zd}, false});
+    auto& reg = const_cast<SymbolRegistry&>(r);
+    const auto a = reg.auxiliary(static_cast<int>(u.size()));
+    std::vector<ex> Ma(u.size(), 0);
+    for (std::size_t i = 0; i < u.size(); ++i)
+      for (std::size_t j = 0; j < u.size(); ++j) Ma[i] += m.mass_matrix[i * u.size() + j] * a[j];
+    k.push_back({"step_jacobians",
+                 "d(N u)/dq, N, df/d(q,u,z), dg/d(q,u,z) and d(M a)/dq of one Jacobian, sharing their "
+                 "subexpressions.",
+                 {jacobian_array("kinematics_jac_q", "d(N u)/dq", m.coordinate_rates, q, qn, qn),
+                  jacobian_array("kinematics_jac_u", "N(q)", m.coordinate_rates, u, qn, un),
+                  jacobian_array("forcing_jac", "df/d(q,u,z)", m.forcing, qz, un, qzn),
+                  jacobian_array("relaxation_jac", "dg/d(q,u,z)", m.state_rates, qz, zn, qzn),
+                  jacobian_array("mass_matrix_times_jac_q", "d(M a)/dq", Ma, q, un, qn)},
+                 true});
+  }
   for (const auto& e : m.extra_kernels) k.push_back(e);
   return k;
 }

@@ -7,3 +7,6 @@ add_executable(bench_whipple_vs_sympy bench_whipple_vs_sympy.cpp)
 target_link_libraries(bench_whipple_vs_sympy PRIVATE bikegen_lib)
 target_compile_definitions(bench_whipple_vs_sympy PRIVATE BIKEGEN_TEMPLATES="${CMAKE_SOURCE_DIR}/templates")
 bikedyn_warnings(bench_whipple_vs_sympy)
+
+# The single-wheel kernels and the Euler disc (issue 2).
+include(${CMAKE_CURRENT_SOURCE_DIR}/wheel_benchmarks.cmake)

@@ -1,0 +1,131 @@
+// Speed of the generated wheel kernels, with runtime parameters (wheel_vcx) and with the
+// default parameters baked in (wheel_vcx_baked), and of the simulator's full right-hand
+// side and Jacobian for every wheel model. At the end a table gives baked / runtime per
+// kernel, from the times measured in this run.
+//   build/benchmarks/bench_kernels [--benchmark_min_time=0.2s] [--benchmark_filter=...]
+#include "support/model_kernels.hpp"
+#include "support/wheel_states.hpp"
+
+#include "simulator.hpp"
+#include "wheel.hpp"
+
+#include "wheel_relax.hpp"
+#include "wheel_vax.hpp"
+#include "wheel_vcx.hpp"
+#include "wheel_vcx_baked.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+
+namespace {
+
+using namespace bikedyn;
+using namespace bikedyn::test;
+
+// A rolling state with slip, the tyre compressed: every branch of the kernels is live.
+template <class Model>
+KernelPoint benchmark_point() {
+  std::mt19937_64 rng(2024);
+  const auto p = default_parameters<Model>();
+  double x[Model::kNq + Model::kNu + Model::kNz];
+  random_wheel_state<Model>(rng, p.data(), x);
+  return point_from_state<Model>(x, p, std::vector<double>(Model::kNu, 0.5));
+}
+
+template <class Model>
+void register_kernels() {
+  for (const auto& k : all_kernels<Model>()) {
+    benchmark::RegisterBenchmark((std::string("kernel/") + Model::kName + "/" + k.name).c_str(),
+                                 [&k](benchmark::State& st) {
+                                   const KernelPoint x = benchmark_point<Model>();
+                                   std::vector<double> out(k.size + 1);
+                                   for (auto _ : st) {
+                                     benchmark::DoNotOptimize(k.call(x, out.data()));
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
+  }
+}
+
+template <class Model>
+void register_simulator() {
+  using Sim = Simulator<Model>;
+  auto setup = [] {
+    const typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
+    RollingWheelStart s;
+    s.speed = 1.5;
+    s.lean_deg = 20;
+    return std::make_pair(p, rolling_wheel_state<Model>(p, s));
+  };
+  benchmark::RegisterBenchmark((std::string("simulator/") + Model::kName + "/rhs").c_str(),
+                               [setup](benchmark::State& st) {
+                                 const auto [p, x] = setup();
+                                 Sim sim(p);
+                                 typename Sim::State xdot;
+                                 for (auto _ : st) {
+                                   benchmark::DoNotOptimize(sim.rhs(0.0, x.data(), xdot.data()));
+                                   benchmark::ClobberMemory();
+                                 }
+                               });
+  benchmark::RegisterBenchmark((std::string("simulator/") + Model::kName + "/jacobian").c_str(),
+                               [setup](benchmark::State& st) {
+                                 const auto [p, x] = setup();
+                                 Sim sim(p);
+                                 typename Sim::Jacobian J;
+                                 for (auto _ : st) {
+                                   benchmark::DoNotOptimize(sim.jacobian(0.0, x.data(), J.data()));
+                                   benchmark::ClobberMemory();
+                                 }
+                               });
+}
+
+// Console output as usual, and the times kept for the ratio table.
+class RecordingReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Iteration && !r.error_occurred) ns_[r.benchmark_name()] = r.GetAdjustedCPUTime();
+    ConsoleReporter::ReportRuns(runs);
+  }
+  const std::map<std::string, double>& times() const { return ns_; }
+
+ private:
+  std::map<std::string, double> ns_;
+};
+
+void print_ratios(const std::map<std::string, double>& t) {
+  const std::string rt = std::string("/") + models::WheelVcx::kName + "/";
+  const std::string bk = std::string("/") + models::WheelVcxBaked::kName + "/";
+  std::printf("\nbaked / runtime parameters (CPU time per call):\n");
+  for (const auto& [name, ns] : t) {
+    const auto at = name.find(rt);
+    if (at == std::string::npos) continue;
+    std::string baked = name;
+    baked.replace(at, rt.size(), bk);
+    const auto it = t.find(baked);
+    if (it == t.end()) continue;
+    std::printf("  %-48s %9.1f ns  %9.1f ns  ratio %.3f\n", name.c_str(), ns, it->second, it->second / ns);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_kernels<models::WheelVcx>();
+  register_kernels<models::WheelVcxBaked>();
+  register_simulator<models::WheelVcx>();
+  register_simulator<models::WheelVcxBaked>();
+  register_simulator<models::WheelVax>();
+  register_simulator<models::WheelRelax>();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  print_ratios(reporter.times());
+  benchmark::Shutdown();
+  return 0;
+}

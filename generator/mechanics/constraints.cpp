@@ -179,7 +179,7 @@ SecondOrderForm linearise_steady_motion(const ConstrainedSystem& sys, const Stea
     if (!coords.count(key)) speeds[key] = value;
   std::vector<exmap> all_but(nj, op.point);
   for (std::size_t j = 0; j < nj; ++j) all_but[j].erase(sys.q[jq[j]]);
-  // d e/dq_j at the point, and d e/dq_j with the speeds left symbolic.
+  // d e/dq_j at the point.
   auto dq_at = [&](const ex& e, std::size_t j) {
     const ex& qj = sys.q[jq[j]];
     return d(e.subs(all_but[j], kPlain), qj).subs(GiNaC::lst{qj}, GiNaC::lst{op.point.at(qj)}, kPlain);

@@ -131,6 +131,24 @@ const std::vector<NamedKernel>& all_kernels() {
                                                x.p.data(), x.a.data(), o);
        }},
       {"outputs", static_cast<std::size_t>(Model::kNoutputs), BIKEDYN_KERNEL(Model, outputs)},
+      // The fused kernels of the integrator: their arrays one after the other.
+      {"step_terms", nu * nu + nu + nq + nz,
+       [](const KernelPoint& x, double* o) {
+         constexpr std::size_t nu = Model::kNu, nq = Model::kNq;
+         return Model::step_terms(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), o,
+                                  o + nu * nu, o + nu * nu + nu, o + nu * nu + nu + nq);
+       }},
+      {"step_jacobians", nq * nq + nq * nu + (nu + nz) * (nq + nu + nz) + nu * nq,
+       [](const KernelPoint& x, double* o) {
+         constexpr std::size_t nq = Model::kNq, nu = Model::kNu, nz = Model::kNz, n = nq + nu + nz;
+         double* kq = o;
+         double* ku = kq + nq * nq;
+         double* fj = ku + nq * nu;
+         double* gj = fj + nu * n;
+         double* maq = gj + nz * n;
+         return Model::step_jacobians(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(),
+                                      x.a.data(), kq, ku, fj, gj, maq);
+       }},
   };
   return k;
 }

@@ -6,12 +6,15 @@
 #include "support/wheel_models.hpp"
 #include "support/wheel_states.hpp"
 
+#include "simulator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <random>
 
 namespace bikedyn::test {
@@ -101,6 +104,46 @@ TYPED_TEST(JacobianTest, WriteExactlyTheirDeclaredSize) {
       EXPECT_EQ(out[i], kSentinel) << s.kernel << " wrote past its " << n << " entries, at " << i;
   }
   EXPECT_EQ(Model::kNinputs, 0) << "update this test: the input Jacobians are no longer empty";
+}
+
+// The simulator's Jacobian, assembled from the generated Jacobians and M^-1 (including
+// -M^-1 d(M a)/dq with a = M^-1 f), against differences of the simulator's right-hand
+// side, which is what CVODE integrates.
+template <class Model>
+class SimulatorJacobianTest : public ::testing::Test {};
+TYPED_TEST_SUITE(SimulatorJacobianTest, AllWheelModels, ModelNames);
+
+TYPED_TEST(SimulatorJacobianTest, MatchesCentralDifferencesOfTheRightHandSide) {
+  using Model = TypeParam;
+  using Sim = Simulator<Model>;
+  constexpr int nq = Model::kNq, nu = Model::kNu;
+  std::mt19937_64 rng(test_seed(31));
+  std::vector<std::string> rows;
+  for (const auto& n : ModelInfo<Model>::state_names()) rows.push_back(n + "'");
+  double worst = 0;
+  int reported = 0;
+  for (int k = 0; k < 500; ++k) {
+    const std::vector<double> p = is_baked<Model>() ? default_parameters<Model>() : random_wheel_parameters<Model>(rng);
+    auto sim = std::make_shared<Sim>(Eigen::Map<const typename Sim::Params>(p.data()));
+    auto full = [](const KernelPoint& x) {
+      typename Sim::State s;
+      for (int i = 0; i < nq; ++i) s[i] = x.q[i];
+      for (int i = 0; i < nu; ++i) s[nq + i] = x.u[i];
+      for (int i = 0; i < Model::kNz; ++i) s[nq + nu + i] = x.z[i];
+      return s;
+    };
+    const JacobianSpec spec{std::string(Model::kName) + " Simulator::jacobian", "Simulator::rhs", rows,
+                            columns_of<Model>({Block::kQ, Block::kU, Block::kZ}),
+                            [sim, full](const KernelPoint& x, double* o) { return sim->rhs(x.t, full(x).data(), o); },
+                            [sim, full](const KernelPoint& x, double* o) { return sim->jacobian(x.t, full(x).data(), o); }};
+    double x[Sim::kN];
+    random_wheel_state<Model>(rng, p.data(), x);
+    const JacobianCheck c = check_jacobian(spec, point_from_state<Model>(x, p));
+    worst = std::max(worst, c.worst_ratio);
+    EXPECT_EQ(c.status, 0);
+    if (!c.bad.empty() && reported++ < 10) ADD_FAILURE() << spec.kernel << " at state " << k << ":\n" << c.report();
+  }
+  std::printf("  %s Simulator::jacobian: worst |err|/tol %.3g\n", Model::kName, worst);
 }
 
 // The checker itself: an error of 1e-4 relative injected into any sizeable entry (above

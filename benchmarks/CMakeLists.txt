@@ -1,4 +1,9 @@
 # Benchmark programs (speed is measured here, never by tests with time limits).
+find_package(benchmark REQUIRED)
+
+add_executable(bench_bicycle bench_bicycle.cpp)
+target_link_libraries(bench_bicycle PRIVATE bikedyn_runtime bikedyn_model_bicycle_relax benchmark::benchmark)
+bikedyn_warnings(bench_bicycle)
 
 # The no-slip Whipple bicycle: derive, linearise and emit with bikegen, against SymPy's
 # test_kane3.test_bicycle in the same run (issue 4). Plain timing, no Google Benchmark: one
@@ -10,3 +15,9 @@ bikedyn_warnings(bench_whipple_vs_sympy)
 
 # The single-wheel kernels and the Euler disc (issue 2).
 include(${CMAKE_CURRENT_SOURCE_DIR}/wheel_benchmarks.cmake)
+
+# Stiffness of the Euler disc under the three slip normalisations (issue 2's measurement).
+add_executable(euler_disc_stiffness euler_disc_stiffness.cpp)
+target_link_libraries(euler_disc_stiffness PRIVATE bikedyn_runtime bikedyn_model_wheel_vcx bikedyn_model_wheel_vax
+                      bikedyn_model_wheel_relax)
+bikedyn_warnings(euler_disc_stiffness)

@@ -8,7 +8,7 @@ find_package(CLI11 REQUIRED)
 # Debian's SUNDIALSConfig.cmake drags in optional back-ends (HYPRE, PETSc, KLU) that a
 # minimal install lacks, so the few SUNDIALS libraries used are found directly.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
-foreach(lib cvode nvecserial sunmatrixdense sunlinsoldense)
+foreach(lib cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
   find_library(SUNDIALS_${lib}_LIBRARY sundials_${lib} REQUIRED)
   add_library(SUNDIALS::${lib} UNKNOWN IMPORTED)
   set_target_properties(SUNDIALS::${lib} PROPERTIES

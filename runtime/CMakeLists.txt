@@ -11,7 +11,8 @@ add_library(bikedyn_runtime STATIC
 target_include_directories(bikedyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bikedyn_runtime PUBLIC
   Eigen3::Eigen fmt::fmt
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  SUNDIALS::sunnonlinsolfixedpoint)
 bikedyn_warnings(bikedyn_runtime)
 
 # Every generated model, for the command-line program.

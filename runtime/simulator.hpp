@@ -29,6 +29,9 @@ struct SolverOptions {
   long max_steps = 1000000;       // per call of advance()
   bool analytic_jacobian = true;  // false: CVODE's difference-quotient Jacobian
   bool project_quaternions = true;
+  // false: Adams with fixed-point iteration, CVODE's method for non-stiff problems, whose
+  // step is bounded by the stiffest eigenvalue (for comparisons; BDF is the default).
+  bool stiff = true;
 };
 
 struct StopCondition {
@@ -83,14 +86,20 @@ class Simulator {
   using InputFunction = std::function<void(double t, const double* x, double* inputs)>;
 
   explicit Simulator(const Params& p, SolverOptions opt = {})
-      : p_(p), opt_(opt), y_(kN, ctx_), ls_y_(kN, ctx_), J_(kN, ctx_), ls_(ls_y_, J_, ctx_), cv_(ctx_) {
+      : p_(p), opt_(opt), y_(kN, ctx_), ls_y_(kN, ctx_), J_(kN, ctx_), ls_(ls_y_, J_, ctx_),
+        fixed_point_(y_, ctx_), cv_(ctx_, opt.stiff ? CV_BDF : CV_ADAMS) {
     inputs_.setZero();
     for (int i = 0; i < kN; ++i) y_.data()[i] = 0.0;
     check_flag(CVodeInit(cv_.get(), &Simulator::rhs_callback, 0.0, y_), "CVodeInit");
     check_flag(CVodeSetUserData(cv_.get(), this), "CVodeSetUserData");
-    check_flag(CVodeSetLinearSolver(cv_.get(), ls_, J_), "CVodeSetLinearSolver");
-    if (opt_.analytic_jacobian) check_flag(CVodeSetJacFn(cv_.get(), &Simulator::jac_callback), "CVodeSetJacFn");
-    if (kNq > 0 && Model::kNquaternions > 0 && opt_.project_quaternions) {
+    if (opt_.stiff) {
+      check_flag(CVodeSetLinearSolver(cv_.get(), ls_, J_), "CVodeSetLinearSolver");
+      if (opt_.analytic_jacobian) check_flag(CVodeSetJacFn(cv_.get(), &Simulator::jac_callback), "CVodeSetJacFn");
+    } else {
+      check_flag(CVodeSetNonlinearSolver(cv_.get(), fixed_point_), "CVodeSetNonlinearSolver");
+    }
+    // CVODE projects only with BDF; the Adams comparison runs keep the norm to the tolerance.
+    if (kNq > 0 && Model::kNquaternions > 0 && opt_.project_quaternions && opt_.stiff) {
       check_flag(CVodeSetProjFn(cv_.get(), &Simulator::projection_callback), "CVodeSetProjFn");
       check_flag(CVodeSetProjErrEst(cv_.get(), SUNTRUE), "CVodeSetProjErrEst");
     }
@@ -263,12 +272,14 @@ class Simulator {
     void* m = cv_.get();
     CVodeGetNumSteps(m, &s.steps);
     CVodeGetNumRhsEvals(m, &s.rhs_evals);
-    CVodeGetNumJacEvals(m, &s.jac_evals);
-    CVodeGetNumLinRhsEvals(m, &s.fd_rhs_evals);
+    if (opt_.stiff) {
+      CVodeGetNumJacEvals(m, &s.jac_evals);
+      CVodeGetNumLinRhsEvals(m, &s.fd_rhs_evals);
+    }
     CVodeGetNumErrTestFails(m, &s.error_test_fails);
     CVodeGetNumNonlinSolvIters(m, &s.newton_iters);
     CVodeGetNumNonlinSolvConvFails(m, &s.newton_conv_fails);
-    if (Model::kNquaternions > 0 && opt_.project_quaternions) CVodeGetNumProjEvals(m, &s.projections);
+    if (Model::kNquaternions > 0 && opt_.project_quaternions && opt_.stiff) CVodeGetNumProjEvals(m, &s.projections);
     CVodeGetNumGEvals(m, &s.root_evals);
     CVodeGetLastStep(m, &s.last_step);
     return s;
@@ -406,6 +417,7 @@ class Simulator {
   SerialVector y_, ls_y_;
   DenseMatrix J_;
   DenseLinearSolver ls_;
+  FixedPointSolver fixed_point_;
   CvodeMemory cv_;
   bool cvode_set_up_ = false;  // CVODE has taken its first step (and made its allocations)
   double t_ = 0.0;

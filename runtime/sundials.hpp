@@ -7,6 +7,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,21 @@ class DenseLinearSolver {
 
  private:
   SUNLinearSolver ls_;
+};
+
+// Fixed-point (functional) iteration, for CVODE's non-stiff Adams method.
+class FixedPointSolver {
+ public:
+  FixedPointSolver(N_Vector y, SUNContext ctx) : s_(SUNNonlinSol_FixedPoint(y, 0, ctx)) {
+    if (!s_) throw SundialsError("SUNNonlinSol_FixedPoint failed");
+  }
+  ~FixedPointSolver() { SUNNonlinSolFree(s_); }
+  FixedPointSolver(const FixedPointSolver&) = delete;
+  FixedPointSolver& operator=(const FixedPointSolver&) = delete;
+  operator SUNNonlinearSolver() const { return s_; }
+
+ private:
+  SUNNonlinearSolver s_;
 };
 
 class CvodeMemory {

@@ -36,6 +36,27 @@ void apply_overrides(const std::string& file, const std::vector<std::string>& ov
   }
 }
 
+// A user limit "name<value" (stop when the output falls below value) or "name>value"
+// (stop when it rises above), on any output of the model.
+template <class Model>
+StopCondition parse_stop(const std::string& s) {
+  const auto k = s.find_first_of("<>");
+  if (k == std::string::npos || k == 0 || k + 1 >= s.size())
+    throw std::invalid_argument("--stop expects output<value or output>value, got '" + s + "'");
+  const std::string name = s.substr(0, k);
+  ModelInfo<Model>::output(name);  // an unknown output is an error that lists the outputs
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s.substr(k + 1), &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size() - k - 1 || !std::isfinite(v))
+    throw std::invalid_argument("--stop " + s + ": '" + s.substr(k + 1) + "' is not a finite number");
+  return {name, v, s[k] == '<' ? -1 : +1, "user limit " + s};
+}
+
 inline void print_stats(const SolverStats& s) {
   std::cout << fmt::format(
       "  CVODE: {} steps, {} right-hand sides (+{} for difference Jacobians), {} Jacobians,\n"

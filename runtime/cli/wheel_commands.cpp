@@ -24,6 +24,8 @@ struct EulerDiscOptions {
   double flat = 0.1;  // stop when sin(theta) falls below this
   double rtol = 1e-8, atol = 1e-10;
   bool fd_jacobian = false;
+  bool nonstiff = false;
+  std::vector<std::string> stops;
   bool plot = true;
   std::string out = "out";
   std::string params_file;
@@ -39,8 +41,10 @@ int run_euler_disc(const EulerDiscOptions& o) {
   so.rtol = o.rtol;
   so.atol = o.atol;
   so.analytic_jacobian = !o.fd_jacobian;
+  so.stiff = !o.nonstiff;
   Sim sim(p, so);
   sim.add_stop({"sin_theta", o.flat, -1, "the wheel lies nearly flat"});
+  for (const auto& s : o.stops) sim.add_stop(parse_stop<Model>(s));
   const auto x0 = rolling_wheel_state<Model>(p, o.start);
 
   std::cout << fmt::format("Euler disc, model {} ({})\n", Model::kName, Model::title());
@@ -100,6 +104,10 @@ void add_wheel_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, Act
   c->add_option("--rtol", o->rtol, "CVODE relative tolerance")->capture_default_str();
   c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
   c->add_flag("--fd-jacobian", o->fd_jacobian, "use CVODE's difference-quotient Jacobian instead of the generated one");
+  c->add_flag("--nonstiff", o->nonstiff,
+              "integrate with CVODE's Adams method and fixed-point iteration (no Jacobian), whose steps the "
+              "stiffness limits, instead of BDF with Newton");
+  c->add_option("--stop", o->stops, "user limit on any output: name<value or name>value (repeatable)");
   c->add_option("--params", o->params_file, "parameter file (name = value lines)");
   c->add_option("-p,--param", o->params, "override a parameter: name=value (repeatable)");
   c->add_option("-o,--out", o->out, "output folder")->capture_default_str();

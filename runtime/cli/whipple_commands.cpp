@@ -79,6 +79,7 @@ struct SimulateWhippleOptions {
   double rtol = 1e-10, atol = 1e-12;
   bool bdf = false;
   double max_roll_deg = 80.0;
+  double max_steer_deg = 80.0;  // the front contact geometry degenerates towards 90 degrees
   std::string out = "out";
   bool plot = true;
 };
@@ -94,6 +95,9 @@ int run_simulate_whipple(const SimulateWhippleOptions& o) {
   const double lim = o.max_roll_deg * M_PI / 180.0;
   sim.add_stop({"roll", lim, +1, "the bicycle fell over to the right"});
   sim.add_stop({"roll", -lim, -1, "the bicycle fell over to the left"});
+  const double slim = o.max_steer_deg * M_PI / 180.0;
+  sim.add_stop({"steer", slim, +1, "the handlebar turned past the steer limit to the right"});
+  sim.add_stop({"steer", -slim, -1, "the handlebar turned past the steer limit to the left"});
   WhippleSimulator::Coordinates q0;
   WhippleSimulator::Speeds u0;
   const auto x0 = whipple_start_state(sim, o.start, &q0, &u0);
@@ -341,6 +345,7 @@ void add_whipple_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, A
   c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
   c->add_flag("--bdf", o->bdf, "CVODE's BDF method instead of Adams-Moulton");
   c->add_option("--max-roll", o->max_roll_deg, "stop when |roll| exceeds this [deg]")->capture_default_str();
+  c->add_option("--max-steer", o->max_steer_deg, "stop when |steer| exceeds this [deg]")->capture_default_str();
   c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   c->add_flag("!--no-plot", o->plot, "skip the PNG");
   actions.push_back({c, [o]() { return run_simulate_whipple(*o); }});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 namespace bikegen::mech {
 
@@ -121,6 +122,17 @@ Matrix inverse(const Matrix& x, const exmap& check, const std::string& what) {
   return r;
 }
 
+// The symbols in `exprs`, visiting each shared subexpression once (GiNaC's has() walks the
+// expression tree, which repeats every shared subexpression at each of its uses).
+void collect_symbols(const ex& e, std::unordered_set<const GiNaC::basic*>& seen, GiNaC::exset& out) {
+  if (!seen.insert(&ex_to<GiNaC::basic>(e)).second) return;
+  if (GiNaC::is_a<symbol>(e)) {
+    out.insert(e);
+    return;
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), seen, out);
+}
+
 void check_zero(const ex& e, const exmap& values, double scale, const std::string& what) {
   const double v = numeric_value(e, values, what);
   if (!(std::fabs(v) <= 1e-9 * std::max(1.0, scale)))
@@ -154,19 +166,18 @@ SecondOrderForm linearise_steady_motion(const ConstrainedSystem& sys, const Stea
   std::vector<int> jq = op.coordinates;
   jq.insert(jq.end(), sys.dependent_coordinates.begin(), sys.dependent_coordinates.end());
   const std::size_t nj = jq.size();
-  for (std::size_t i = 0; i < sys.q.size(); ++i) {
-    bool listed = false;
-    for (int j : jq) listed |= static_cast<std::size_t>(j) == i;
-    if (listed) continue;
-    auto appears = [&](const std::vector<ex>& v) {
-      for (const auto& e : v)
-        if (e.has(sys.q[i])) return true;
-      return false;
-    };
-    if (appears(sys.mass_matrix) || appears(sys.forcing) || appears(sys.velocity_constraints) ||
-        appears(sys.holonomic))
-      throw std::logic_error("linearisation: coordinate " + ex_to<symbol>(sys.q[i]).get_name() +
-                             " appears in the equations but is neither in x nor dependent");
+  {
+    std::unordered_set<const GiNaC::basic*> seen;
+    GiNaC::exset present;
+    for (const auto* v : {&sys.mass_matrix, &sys.forcing, &sys.velocity_constraints, &sys.holonomic})
+      for (const auto& e : *v) collect_symbols(e, seen, present);
+    for (std::size_t i = 0; i < sys.q.size(); ++i) {
+      bool listed = false;
+      for (int j : jq) listed |= static_cast<std::size_t>(j) == i;
+      if (!listed && present.count(sys.q[i]))
+        throw std::logic_error("linearisation: coordinate " + ex_to<symbol>(sys.q[i]).get_name() +
+                               " appears in the equations but is neither in x nor dependent");
+    }
   }
 
   // Partial substitutions: every coordinate at its value (`coords`), or every one but q_j

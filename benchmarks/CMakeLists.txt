@@ -21,3 +21,8 @@ add_executable(euler_disc_stiffness euler_disc_stiffness.cpp)
 target_link_libraries(euler_disc_stiffness PRIVATE bikedyn_runtime bikedyn_model_wheel_vcx bikedyn_model_wheel_vax
                       bikedyn_model_wheel_relax)
 bikedyn_warnings(euler_disc_stiffness)
+
+# Worst-case time per step of the real-time integrator.
+add_executable(bench_realtime_jitter bench_realtime_jitter.cpp)
+target_link_libraries(bench_realtime_jitter PRIVATE bikedyn_runtime bikedyn_model_bicycle_relax)
+bikedyn_warnings(bench_realtime_jitter)

@@ -3,6 +3,7 @@
 // integrator, each also as a ratio to the generated dynamics kernel timed in the same
 // process. Run: build/benchmarks/bench_bicycle [--benchmark_min_time=0.5s]
 #include "bicycle_modes.hpp"
+#include "realtime_stepper.hpp"
 
 #include "bicycle_relax.hpp"
 
@@ -80,6 +81,17 @@ void BM_CharacteristicSpeeds(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(characteristic_speeds(sim(), 0.25, 10.0, 0.25));
 }
 BENCHMARK(BM_CharacteristicSpeeds)->Unit(benchmark::kMillisecond);
+
+void BM_RealTimeStep(benchmark::State& st) {
+  // One 1 ms step of the fixed-step ROS2 integrator: Jacobian, 23 x 23 LU, two solves, one
+  // more right-hand side. The distribution over a long run is printed by
+  // bench_realtime_jitter below.
+  static RealTimeStepper<Bike> rt(sim().parameters());
+  rt.reset(perturbed_state());
+  const double in[Bike::kNinputs] = {0, 0, 0};
+  for (auto _ : st) benchmark::DoNotOptimize(rt.step(1e-3, in));
+}
+BENCHMARK(BM_RealTimeStep);
 
 }  // namespace
 

@@ -193,6 +193,8 @@ class Simulator {
   }
 
   const char* last_error() const { return error_; }
+  // x' at the state of the last jacobian() call, computed on the way.
+  const double* last_rates() const { return xdot_.data(); }
 
   // Scales every quaternion of x to unit norm; returns false if one has zero norm.
   static bool normalise_quaternions(double* x) {

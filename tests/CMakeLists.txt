@@ -30,3 +30,7 @@ foreach(t test_whipple test_whipple_simulation)
   target_compile_definitions(${t} PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     BIKEDYN_BENCHMARK_JSON="${BIKEDYN_BENCHMARK_JSON}")
 endforeach()
+
+# The fixed-step real-time integrator.
+bikedyn_test(test_realtime SOURCES test_realtime.cpp support/allocation_counter.cpp
+             LIBS bikedyn_runtime bikedyn_model_bicycle_relax bikedyn_model_wheel_vcx)

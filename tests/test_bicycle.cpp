@@ -2,6 +2,7 @@
 // state, the stiff-tyre limit against the published benchmark, energy, time responses.
 #include "bicycle_identify.hpp"
 #include "bicycle_modes.hpp"
+#include "realtime_stepper.hpp"
 #include "bicycle_scenarios.hpp"
 #include "csv.hpp"
 #include "support/finite_differences.hpp"
@@ -317,4 +318,58 @@ TEST(BicycleIdentification, FittedExponentialsRecoverTheLinearisedEigenvalues) {
       EXPECT_NEAR(id.capsize, e.capsize.real(), 1e-3) << "v = " << v;
     }
   }
+}
+
+// Largest deviation of roll and steer rate from CVODE over the saddle pulse at 4.5 m/s,
+// stepping at h with the inputs held per step.
+std::pair<double, double> realtime_errors(const BikeSim::Params& p, const ScenarioRun<Bike>& ref,
+                                          const BicycleScenario& sc, double h) {
+  RealTimeStepper<Bike> rt(p);
+  EXPECT_TRUE(rt.reset(ref.start.x));
+  const int iroll = Info::output("roll"), isr = Info::output("steer_rate");
+  Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+  double err = 0, err_rate = 0;
+  std::size_t k = 0;
+  const int steps = static_cast<int>(std::lround(sc.t_end / h));
+  for (int n = 0; n < steps; ++n) {
+    double in[Bike::kNinputs] = {0, 0, 0};
+    in[Info::input("F_saddle")] = sc.pulses[0].at(rt.time() + 0.5 * h);
+    EXPECT_EQ(rt.step(h, in), 0) << rt.last_error();
+    while (k < ref.result.samples() && ref.result.t[k] < rt.time() - 1e-9) ++k;
+    if (k < ref.result.samples() && std::fabs(ref.result.t[k] - rt.time()) < 1e-9) {
+      EXPECT_EQ(rt.outputs(y.data()), 0);
+      err = std::max(err, std::fabs(y[iroll] - ref.result.output(k, iroll)));
+      err_rate = std::max(err_rate, std::fabs(y[isr] - ref.result.output(k, isr)));
+    }
+  }
+  return {err, err_rate};
+}
+
+TEST(BicycleRealTime, FixedStepRosenbrockAt1kHzFollowsCvodeWithSecondOrderConvergence) {
+  const auto p = default_params();
+  SolverOptions tight;
+  tight.rtol = 1e-11;
+  tight.atol = 1e-12;
+  BikeSim reference(p, tight);
+  const BicycleScenario sc = bicycle_presets()[1];  // saddle pulse 50 N at 4.5 m/s
+  const auto ref = run_scenario(reference, sc);
+  ASSERT_TRUE(ref.result.ok());
+  double peak = 0, peak_rate = 0;
+  for (std::size_t k = 0; k < ref.result.samples(); ++k) {
+    peak = std::max(peak, std::fabs(ref.result.output(k, Info::output("roll"))));
+    peak_rate = std::max(peak_rate, std::fabs(ref.result.output(k, Info::output("steer_rate"))));
+  }
+  const auto [e1, r1] = realtime_errors(p, ref, sc, 1e-3);
+  const auto [e2, r2] = realtime_errors(p, ref, sc, 2e-3);
+  std::printf("ROS2 at 1 kHz: roll error %.2e of peak %.2e rad, steer rate %.2e of %.2e rad/s; "
+              "at 500 Hz: %.2e, %.2e\n", e1, peak, r1, peak_rate, e2, r2);
+  // ROS2 is second order: halving the step divides the error by about 4.
+  EXPECT_GT(e2 / e1, 3.0);
+  EXPECT_LT(e2 / e1, 5.5);
+  EXPECT_GT(r2 / r1, 3.0);
+  EXPECT_LT(r2 / r1, 5.5);
+  // At 1 kHz the roll, whose weave has h omega ~ 4e-3, is within 1e-3 of its peak; the
+  // steer rate carries the 46 rad/s wobble transient of the pulse (h omega ~ 0.05).
+  EXPECT_LT(e1, 1e-3 * peak);
+  EXPECT_LT(r1, 2e-2 * peak_rate);
 }

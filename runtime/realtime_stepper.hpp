@@ -1,0 +1,97 @@
+// A fixed-step integrator for real-time loops (a 1 kHz simulator, a hardware-in-the-loop
+// rig): no heap, no exceptions, the same work every step. It is the two-stage Rosenbrock
+// method ROS2 (Verwer, Spee, Blom and Hundsdorfer, SIAM J. Sci. Comput. 20, 1999), second
+// order and L-stable, with the generated exact Jacobian:
+//
+//   W = I - gamma h J(t_n, x_n),  gamma = 1 + 1/sqrt(2)
+//   W k1 = f(t_n, x_n)
+//   W k2 = f(t_n + h, x_n + h k1) - 2 k1
+//   x_{n+1} = x_n + h (3/2 k1 + 1/2 k2)
+//
+// L-stability keeps the stiff tyre modes (vertical damping, slip relaxation) stable at any
+// step, so the step is chosen for accuracy of the motion, not for the tyres' stiffness.
+// Each step costs one Jacobian (which yields the first right-hand side), one LU of the
+// fixed-size W and one more right-hand side; the
+// quaternions are scaled back to unit norm after every step. Inputs are held constant
+// over a step (a zero-order hold, as a control loop delivers them).
+#pragma once
+
+#include "simulator.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace bikedyn {
+
+template <class Model>
+class RealTimeStepper {
+ public:
+  using Sim = Simulator<Model>;
+  static constexpr int kN = Sim::kN, kNin = Model::kNinputs, kNp = Model::kNp;
+  using State = typename Sim::State;
+  using Params = typename Sim::Params;
+
+  // Status codes of step(): 0 ok, else the kernel's status (>0) or kSingular.
+  static constexpr int kSingular = -100;
+
+  explicit RealTimeStepper(const Params& p) : sim_(p) {
+    x_.setZero();
+    in_.setZero();
+    // The held inputs reach the model through the simulator's input function; the lambda
+    // captures one pointer, so std::function stores it without allocating.
+    sim_.set_inputs([this](double, const double*, double* w) {
+      for (int i = 0; i < kNin; ++i) w[i] = in_[i];
+    });
+  }
+  RealTimeStepper(const RealTimeStepper&) = delete;
+  RealTimeStepper& operator=(const RealTimeStepper&) = delete;
+
+  // Sets the state; quaternions are scaled to unit norm. Returns false if one has zero norm.
+  bool reset(const State& x, double t = 0.0) {
+    x_ = x;
+    t_ = t;
+    return Sim::normalise_quaternions(x_.data());
+  }
+
+  // Advances by h with the inputs held at `inputs` (kNinputs values; NULL means zero).
+  // On failure the state is left at the start of the step.
+  int step(double h, const double* inputs) {
+    for (int i = 0; i < kNin; ++i) in_[i] = inputs ? inputs[i] : 0.0;
+    int s = sim_.jacobian(t_, x_.data(), J_.data());  // evaluates f(t_n, x_n) on the way
+    if (s) return s;
+    f_ = Eigen::Map<const State>(sim_.last_rates());
+    W_.noalias() = -(kGamma * h) * J_;
+    W_.diagonal().array() += 1.0;
+    lu_.compute(W_);
+    if (!(std::fabs(lu_.determinant()) > 0.0)) return kSingular;
+    k1_ = lu_.solve(f_);
+    x2_ = x_ + h * k1_;
+    s = sim_.rhs(t_ + h, x2_.data(), f_.data());
+    if (s) return s;
+    f_ -= 2.0 * k1_;
+    k2_ = lu_.solve(f_);
+    x_ += h * (1.5 * k1_ + 0.5 * k2_);
+    Sim::normalise_quaternions(x_.data());
+    t_ += h;
+    return 0;
+  }
+
+  const State& state() const { return x_; }
+  double time() const { return t_; }
+  // The model's outputs at the current state and last inputs.
+  int outputs(double* y) { return sim_.outputs(t_, x_.data(), y); }
+  const char* last_error() const { return sim_.last_error(); }
+
+ private:
+  static constexpr double kGamma = 1.0 + 0.70710678118654752440;
+
+  Sim sim_;
+  State x_, x2_, f_, k1_, k2_;
+  typename Sim::Jacobian J_, W_;
+  Eigen::PartialPivLU<typename Sim::Jacobian> lu_;
+  Eigen::Matrix<double, kNin == 0 ? 1 : kNin, 1> in_;
+  double t_ = 0.0;
+};
+
+}  // namespace bikedyn

@@ -19,12 +19,17 @@
 // extrapolation removes and the correction term measures.
 //
 // Tolerance of entry (i, j), relative to the entry's scale:
-//   |J - D_R| <= kRelative * max(|J|, |D_R|) + 1.5 * kRounding * eps * F_i / h
-//                + |D(h) - D(2h)| / 3,
-// with F_i = |f_i| + sum_k |J_ik| |x_k|, the size of the terms that cancel in f_i (the
-// tyre compression z + r e_r.n is ~1e-4 m, from terms of 0.3 m). kRounding = 100
-// allows a relative evaluation accuracy of 100 eps for kernels of a few thousand
-// operations (a random walk of rounding errors over 2000 operations gives ~45 eps);
+//   |J - D_R| <= kRelative * max(|J|, |D_R|) + 1.5 * R_ij / h + |D(h) - D(2h)| / 3,
+// where R_ij bounds the rounding error of one evaluation of f_i, the larger of
+//   kRounding * eps * F_i, with F_i = |f_i| + sum_k |J_ik| |x_k| the size of the terms
+//     that cancel linearly in f_i (the tyre compression z + r e_r.n is ~1e-4 m, from
+//     terms of 0.3 m), and kRounding = 100 a relative evaluation accuracy of 100 eps for
+//     kernels of a few thousand operations (a random walk of rounding errors over 2000
+//     operations gives ~45 eps);
+//   kNoise * the spread of f_i under directed rounding at the points of column j
+//     (support/rounding.hpp), which sees cancellations the linear estimate misses;
+//     kNoise = 4 because directed rounding measures, not bounds, the error of rounding
+//     to nearest.
 // 1.5 = (4 + 1/2) / 3 is the rounding gain of the extrapolation. kRelative = 1e-8 covers
 // the O(h^4) remainder: (h / s)^4 <= 1e-8 for variation scales s >= 1e-4.
 // An error of 1e-4 in any entry larger than 1e-3 of its row's largest fails

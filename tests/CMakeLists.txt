@@ -34,3 +34,7 @@ endforeach()
 # The fixed-step real-time integrator.
 bikedyn_test(test_realtime SOURCES test_realtime.cpp support/allocation_counter.cpp
              LIBS bikedyn_runtime bikedyn_model_bicycle_relax bikedyn_model_wheel_vcx)
+
+# The tyre needs contact for every force (a wheel in the air).
+bikedyn_test(test_tyre_contact SOURCES test_tyre_contact.cpp
+             LIBS bikedyn_runtime bikedyn_model_wheel_vcx bikedyn_model_wheel_vax bikedyn_model_wheel_relax)

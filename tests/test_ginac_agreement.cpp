@@ -8,7 +8,9 @@
 //   spread: the kernel's own rounding error measured by directed rounding
 //     (support/rounding.hpp). A baked kernel did part of its arithmetic at generation
 //     time, in double, where directed rounding at run time cannot see it; the spread of
-//     its runtime counterpart, which does those operations at run time, is added.
+//     its runtime counterpart, which does those operations at run time, is added, and
+//     the counterpart's change under a relative eps change of every parameter (the
+//     rounding of each folded constant).
 //   8 eps |GiNaC|: the rounding of the final result.
 //   |GiNaC_30 - GiNaC_60|: GiNaC's own error at 30 digits, measured against 60 digits
 //     (only for entries that fail without it, to save time). It matters for entries that
@@ -143,6 +145,19 @@ std::string compare_at(const KernelPoint& x, bool large_kernels, std::map<std::s
       const auto& runtime_kernel = kernel_named<Runtime>(spec.name).call;
       const auto more = rounding_spread(n, [&](double* o) { runtime_kernel(x, o); });
       for (std::size_t i = 0; i < n; ++i) spread[i] += more[i];
+      // Every constant the generator folded from parameters carries up to one rounding of
+      // its own, which no run-time measurement sees; its effect is bounded by the output's
+      // sensitivity to a relative change of eps in the parameters, measured on the runtime
+      // counterpart. (Where that kernel happens to compute exactly, its spread is zero
+      // while the baked kernel's re-associated products still round.)
+      std::vector<double> base(n + 1), moved(n + 1);
+      runtime_kernel(x, base.data());
+      for (const double f : {1.0 + std::numeric_limits<double>::epsilon(), 1.0 - std::numeric_limits<double>::epsilon()}) {
+        KernelPoint xp = x;
+        for (double& v : xp.p) v *= f;
+        runtime_kernel(xp, moved.data());
+        for (std::size_t i = 0; i < n; ++i) spread[i] += 0.5 * std::fabs(moved[i] - base[i]);
+      }
     }
     Agreement& st = stats[spec.name];
     std::size_t e = 0;

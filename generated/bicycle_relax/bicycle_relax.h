@@ -176,20 +176,20 @@ enum {
 
 /* Mass matrix M(q) of M u' = f.
  *   mass_matrix: 9 x 9
- *   407 operations after CSE. */
+ *   371 operations after CSE. */
 int bicycle_relax_mass_matrix(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix);
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
  *   forcing: 9 x 1
- *   1016 operations after CSE. */
+ *   993 operations after CSE. */
 int bicycle_relax_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing);
 
 /* Mass matrix and forcing together, sharing their subexpressions.
  *   mass_matrix: 9 x 9, may be NULL
  *   forcing: 9 x 1, may be NULL
- *   1290 operations after CSE. */
+ *   1239 operations after CSE. */
 int bicycle_relax_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing);
 
@@ -213,13 +213,13 @@ int bicycle_relax_kinematics_jac_u(double t, const double* q, const double* u, c
 
 /* Rates of the extra states z' = g(t, q, u, z, inputs).
  *   zdot: 4 x 1
- *   515 operations after CSE. */
+ *   530 operations after CSE. */
 int bicycle_relax_relaxation(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* zdot);
 
 /* dg/d(q, u, z).
  *   jac: 4 x 23
- *   3306 operations after CSE. */
+ *   3307 operations after CSE. */
 int bicycle_relax_relaxation_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -231,7 +231,7 @@ int bicycle_relax_relaxation_jac_inputs(double t, const double* q, const double*
 
 /* df/d(q, u, z).
  *   jac: 9 x 23
- *   5875 operations after CSE. */
+ *   5908 operations after CSE. */
 int bicycle_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -243,13 +243,13 @@ int bicycle_relax_forcing_jac_inputs(double t, const double* q, const double* u,
 
 /* d(M(q) a)/dq for a caller-given vector a.
  *   jac: 9 x 10
- *   548 operations after CSE. */
+ *   522 operations after CSE. */
 int bicycle_relax_mass_matrix_times_jac_q(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, const double* a, double* jac);
 
 /* Named outputs (see the outputs table).
  *   y: 38 x 1
- *   886 operations after CSE. */
+ *   880 operations after CSE. */
 int bicycle_relax_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y);
 
@@ -258,7 +258,7 @@ int bicycle_relax_outputs(double t, const double* q, const double* u, const doub
  *   forcing: 9 x 1, may be NULL
  *   qdot: 10 x 1, may be NULL
  *   zdot: 4 x 1, may be NULL
- *   1642 operations after CSE. */
+ *   1588 operations after CSE. */
 int bicycle_relax_step_terms(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot);
 
@@ -268,7 +268,7 @@ int bicycle_relax_step_terms(double t, const double* q, const double* u, const d
  *   forcing_jac: 9 x 23, may be NULL
  *   relaxation_jac: 4 x 23, may be NULL
  *   mass_matrix_times_jac_q: 9 x 10, may be NULL
- *   8934 operations after CSE. */
+ *   8863 operations after CSE. */
 int bicycle_relax_step_jacobians(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q);
 

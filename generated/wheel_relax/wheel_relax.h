@@ -123,14 +123,14 @@ int wheel_relax_mass_matrix(double t, const double* q, const double* u, const do
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
  *   forcing: 6 x 1
- *   147 operations after CSE. */
+ *   149 operations after CSE. */
 int wheel_relax_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing);
 
 /* Mass matrix and forcing together, sharing their subexpressions.
  *   mass_matrix: 6 x 6, may be NULL
  *   forcing: 6 x 1, may be NULL
- *   147 operations after CSE. */
+ *   149 operations after CSE. */
 int wheel_relax_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing);
 
@@ -160,7 +160,7 @@ int wheel_relax_relaxation(double t, const double* q, const double* u, const dou
 
 /* dg/d(q, u, z).
  *   jac: 2 x 15
- *   1125 operations after CSE. */
+ *   1120 operations after CSE. */
 int wheel_relax_relaxation_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -172,7 +172,7 @@ int wheel_relax_relaxation_jac_inputs(double t, const double* q, const double* u
 
 /* df/d(q, u, z).
  *   jac: 6 x 15
- *   1218 operations after CSE. */
+ *   1240 operations after CSE. */
 int wheel_relax_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -190,7 +190,7 @@ int wheel_relax_mass_matrix_times_jac_q(double t, const double* q, const double*
 
 /* Named outputs (see the outputs table).
  *   y: 21 x 1
- *   254 operations after CSE. */
+ *   253 operations after CSE. */
 int wheel_relax_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y);
 
@@ -199,7 +199,7 @@ int wheel_relax_outputs(double t, const double* q, const double* u, const double
  *   forcing: 6 x 1, may be NULL
  *   qdot: 7 x 1, may be NULL
  *   zdot: 2 x 1, may be NULL
- *   287 operations after CSE. */
+ *   282 operations after CSE. */
 int wheel_relax_step_terms(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot);
 
@@ -209,7 +209,7 @@ int wheel_relax_step_terms(double t, const double* q, const double* u, const dou
  *   forcing_jac: 6 x 15, may be NULL
  *   relaxation_jac: 2 x 15, may be NULL
  *   mass_matrix_times_jac_q: 6 x 7, may be NULL
- *   2139 operations after CSE. */
+ *   2178 operations after CSE. */
 int wheel_relax_step_jacobians(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q);
 

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
- * Operations: 147 (42 add, 97 mul, 1 div, 3 neg, 3 call,
- * 1 branch); 39 temporaries. */
+ * Operations: 149 (42 add, 100 mul, 1 div, 2 neg, 3 call,
+ * 1 branch); 45 temporaries. */
 int wheel_relax_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing) {
   (void)t;
@@ -33,53 +33,59 @@ int wheel_relax_forcing(double t, const double* q, const double* u, const double
   const double p_Ca = p[9];
   const double p_Can = p[10];
   const double p_Cg = p[11];
-  const double t0 = q_qx*q_qy;
-  const double t1 = q_qz*q_qw;
-  const double t2 = t1 - t0;
-  const double t3 = -2.0*q_qz*q_qz;
-  const double t4 = 1.0 - 2.0*q_qx*q_qx;
-  const double t5 = t3 + t4;
-  const double t6 = 4.0*t2*t2 + t5*t5;
-  const double t7 = 1.0/sqrt(t6);
-  const double t8 = q_qz*q_qx;
-  const double t9 = q_qw*q_qy;
-  const double t10 = t8 + t9;
-  const double t11 = 2.0*u_wz;
-  const double t12 = -2.0*q_qy*q_qy;
-  const double t13 = 1.0 + t3 + t12;
-  const double t14 = -2.0*t2;
-  const double t15 = q_qz*q_qy;
-  const double t16 = q_qw*q_qx;
+  const double t0 = q_qz*q_qy;
+  const double t1 = q_qw*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = 2.0*t2;
+  const double t4 = q_qx*q_qy;
+  const double t5 = q_qz*q_qw;
+  const double t6 = t5 - t4;
+  const double t7 = -2.0*q_qz*q_qz;
+  const double t8 = 1.0 - 2.0*q_qx*q_qx;
+  const double t9 = t7 + t8;
+  const double t10 = 4.0*t6*t6 + t9*t9;
+  const double t11 = 1.0/sqrt(t10);
+  const double t12 = t11*p_r;
+  const double t13 = t10*t12 - q_z;
+  const double t14 = (t13 > 0.0 ? 1.0 : 0.0);
+  const double t15 = q_qz*q_qx;
+  const double t16 = q_qw*q_qy;
   const double t17 = t15 + t16;
-  const double t18 = t7*t17;
-  const double t19 = p_r*t18;
-  const double t20 = 2.0*t5;
-  const double t21 = t1 + t0;
-  const double t22 = t15 - t16;
-  const double t23 = 4.0*t2;
-  const double t24 = t7*t6;
-  const double t25 = q_z - p_r*t24;
-  const double t26 = -t25;
-  const double t27 = fmax(-p_cz*((t10*t11 + t13*u_wx + u_wy*t14)*t19*t20 + (2.0*u_wx*t21 + u_wy*t5 + t22*t11)*t19*t23 + u_vz) - t25*p_kz, 0.0)*(t26 > 0.0 ? 1.0 : 0.0);
-  const double t28 = z_kappa*(p_Ck + p_Ckn*t27);
-  const double t29 = asin(2.0*t17)*p_Cg - z_alpha*(p_Ca + p_Can*t27);
-  const double t30 = 2.0*t2;
-  const double t31 = t7*(t5*t28 + t29*t30);
-  const double t32 = -t7*(t5*t29 + t14*t28);
+  const double t18 = 2.0*u_wz;
+  const double t19 = -2.0*q_qy*q_qy;
+  const double t20 = 1.0 + t7 + t19;
+  const double t21 = -2.0*t6;
+  const double t22 = t5 + t4;
+  const double t23 = t0 - t1;
+  const double t24 = 4.0*t6;
+  const double t25 = fmax(t13*p_kz - p_cz*(t9*t3*(t17*t18 + t20*u_wx + u_wy*t21)*t12 + t2*(2.0*u_wx*t22 + u_wy*t9 + t23*t18)*t12*t24 + u_vz), 0.0);
+  const double t26 = t14*t25;
+  const double t27 = asin(t3)*p_Cg - (p_Ca + p_Can*t26)*z_alpha;
+  const double t28 = 2.0*t6;
+  const double t29 = (p_Ckn*t26 + p_Ck)*z_kappa;
+  const double t30 = t27*t28 + t9*t29;
+  const double t31 = t11*t14;
+  const double t32 = t9*t27 + t21*t29;
   const double t33 = u_wz*u_wy;
-  const double t34 = (t8 - t9)*t18;
-  const double t35 = 2.0*t31;
-  const double t36 = p_r*(t24 + 4.0*t7*t17*t17);
-  const double t37 = u_wx*u_wy;
-  const double t38 = (t12 + t4)*t18;
+  const double t34 = t11*t10;
+  const double t35 = t15 - t16;
+  const double t36 = t6*t11;
+  const double t37 = t14*t12;
+  const double t38 = t32*t37;
+  const double t39 = t25*t37;
+  const double t40 = t9*t11;
+  const double t41 = t30*t37;
+  const double t42 = t34 + 4.0*t11*t2*t2;
+  const double t43 = t19 + t8;
+  const double t44 = u_wx*u_wy;
 
 
-  forcing[0] = t31;
-  forcing[1] = t32;
-  forcing[2] = t27 - p_g*p_m;
-  forcing[3] = 2.0*(t5*t13 + t21*t23)*t19*t27 + p_Iyy*t33 + t32*(t13*t24 - 8.0*t2*t34)*p_r - p_r*(t20*t34 + t21*t24)*t35 - p_Ixx*t33;
-  forcing[4] = -2.0*t32*t2*t36 - t5*t36*t31;
-  forcing[5] = 4.0*(t5*t10 + t22*t30)*t19*t27 + p_Ixx*t37 - p_Iyy*t37 - (t5*t38 + t22*t24)*p_r*t35 - 2.0*t32*p_r*(t30*t38 - t10*t24);
+  forcing[0] = t30*t31;
+  forcing[1] = -t32*t31;
+  forcing[2] = t26 - p_g*p_m;
+  forcing[3] = p_Iyy*t33 + t3*(t9*t20 + t22*t24)*t39 - (t20*t34 - 8.0*t2*t35*t36)*t38 - 2.0*(t3*t35*t40 + t22*t34)*t41 - p_Ixx*t33;
+  forcing[4] = -t9*t42*t41 - t42*t21*t38;
+  forcing[5] = 2.0*(t3*t43*t36 - t17*t34)*t38 + 4.0*t2*(t9*t17 + t23*t28)*t39 + p_Ixx*t44 - 2.0*(t2*t43*t40 + t23*t34)*t41 - p_Iyy*t44;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;

@@ -4,12 +4,13 @@
 #include <math.h>
 
 /* Rates of the extra states z' = g(t, q, u, z, inputs).
- * Operations: 188 (59 add, 121 mul, 4 div, 2 neg, 2 call,
- * 0 branch); 39 temporaries. */
+ * Operations: 188 (60 add, 120 mul, 4 div, 1 neg, 2 call,
+ * 1 branch); 42 temporaries. */
 int wheel_relax_relaxation(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* zdot) {
   (void)t;
   (void)inputs;
+  const double q_z = q[2];
   const double q_qw = q[3];
   const double q_qx = q[4];
   const double q_qy = q[5];
@@ -24,49 +25,52 @@ int wheel_relax_relaxation(double t, const double* q, const double* u, const dou
   const double p_r = p[4];
   const double p_sk = p[12];
   const double p_sa = p[13];
-  const double t0 = q_qz*q_qw;
-  const double t1 = q_qx*q_qy;
-  const double t2 = 2.0*u_wx;
-  const double t3 = -2.0*q_qz*q_qz;
-  const double t4 = 1.0 - 2.0*q_qx*q_qx;
-  const double t5 = t3 + t4;
+  const double t0 = -2.0*q_qz*q_qz;
+  const double t1 = 1.0 - 2.0*q_qx*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = q_qz*q_qw;
+  const double t4 = q_qx*q_qy;
+  const double t5 = 2.0*u_wx;
   const double t6 = q_qz*q_qy;
   const double t7 = q_qw*q_qx;
   const double t8 = 2.0*u_wz;
-  const double t9 = t0 - t1;
+  const double t9 = t3 - t4;
   const double t10 = t9*t9;
-  const double t11 = 4.0*t10 + t5*t5;
+  const double t11 = 4.0*t10 + t2*t2;
   const double t12 = sqrt(t11);
   const double t13 = 1.0/t12;
-  const double t14 = p_r*t13*t11;
-  const double t15 = t5*p_r;
-  const double t16 = q_qw*q_qy;
-  const double t17 = q_qz*q_qx;
-  const double t18 = t6 + t7;
-  const double t19 = -2.0*q_qy*q_qy;
-  const double t20 = t13*t18;
-  const double t21 = ((t17 - t16)*t2 + 2.0*u_wy*t18 + (t19 + t4)*u_wz)*t20;
-  const double t22 = ((t0 + t1)*t2 + u_wy*t5 + (t6 - t7)*t8)*t14 + 2.0*t15*t21 - u_vx;
-  const double t23 = t5*t13;
-  const double t24 = t5*q_qx + t9*q_qy;
-  const double t25 = t18/(t12*t12*t12);
-  const double t26 = 4.0*t25;
-  const double t27 = t9*t26;
-  const double t28 = t9*t13;
-  const double t29 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t30 = -4.0*q_qx;
+  const double t14 = p_r*t11*t13;
+  const double t15 = q_qw*q_qy;
+  const double t16 = q_qz*q_qx;
+  const double t17 = t6 + t7;
+  const double t18 = -2.0*q_qy*q_qy;
+  const double t19 = (t16 - t15)*t5 + 2.0*u_wy*t17 + (t18 + t1)*u_wz;
+  const double t20 = t13*t17;
+  const double t21 = t2*p_r;
+  const double t22 = ((t3 + t4)*t5 + u_wy*t2 + (t6 - t7)*t8)*t14 + 2.0*t19*t20*t21 - u_vx;
+  const double t23 = -2.0*t9;
+  const double t24 = -4.0*t20;
+  const double t25 = ((t16 + t15)*t8 + (1.0 + t0 + t18)*u_wx + u_wy*t23)*t14 + t9*p_r*t19*t24 + u_vy;
+  const double t26 = t14 - q_z;
+  const double t27 = t13*(t26 > 0.0 ? 1.0 : 0.0);
+  const double t28 = t17/(t12*t12*t12);
+  const double t29 = -4.0*t28;
+  const double t30 = t9*t13;
   const double t31 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t32 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t33 = t9*q_qw - t5*q_qz;
-  const double t34 = q_qz*t20;
-  const double t35 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t36 = 2.0*t9;
-  const double t37 = fabs(t13*(t5*u_vx + 2.0*t5*((t24*t27 + q_qw*t28 - q_qy*t20)*p_r*t29 + p_r*(t10*t25*t30 + q_qx*t20 - q_qz*t28)*t31 + t32*(t33*t27 - q_qy*t28 - q_qw*t20)*p_r - (q_qz*t10*t26 - t34 - q_qx*t28)*p_r*t35) + (t32*p_r*(q_qy*t23 - 4.0*t5*t33*t25 - 4.0*t34) + t31*(t13*q_qz + q_qx*t27)*t15 + t35*(q_qz*t27 - t13*q_qx)*t15 - p_r*(q_qw*t23 + t5*t24*t26 + t20*t30)*t29)*t36 + u_vy*t36));
-  const double t38 = 4.0*t9*p_r*t21 - ((t17 + t16)*t8 + (1.0 + t3 + t19)*u_wx - 2.0*u_wy*t9)*t14 - u_vy;
+  const double t32 = t9*q_qw - t2*q_qz;
+  const double t33 = 4.0*t28;
+  const double t34 = t9*t33;
+  const double t35 = p_r*(u_wy*q_qx + u_wz*q_qw - u_wx*q_qy);
+  const double t36 = t2*q_qx + t9*q_qy;
+  const double t37 = p_r*(u_wy*q_qz - q_qw*u_wx - u_wz*q_qy);
+  const double t38 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
+  const double t39 = t2*t13;
+  const double t40 = 2.0*t9;
+  const double t41 = fabs((t2*u_vx + 2.0*((q_qx*t10*t29 + q_qx*t20 - q_qz*t30)*p_r*t31 + (t32*t34 - q_qy*t30 - q_qw*t20)*t35 + (t36*t34 + q_qw*t30 - q_qy*t20)*t37 - (q_qz*t10*t33 - q_qz*t20 - q_qx*t30)*p_r*t38)*t2 + (t38*(q_qz*t34 - t13*q_qx)*t21 + t31*(t13*q_qz + q_qx*t34)*t21 + (t2*t32*t29 + q_qz*t24 + q_qy*t39)*t35 - (q_qw*t39 + t2*t36*t33 + q_qx*t24)*t37)*t40 + u_vy*t40)*t13);
 
 
-  zdot[0] = -(z_kappa*t37 - t22*t23 - 2.0*t38*t28)/p_sk;
-  zdot[1] = -(2.0*t22*t28 + t37*z_alpha - t38*t23)/p_sa;
+  zdot[0] = ((t2*t22 + t25*t23)*t27 - z_kappa*t41)/p_sk;
+  zdot[1] = -(z_alpha*t41 + (t22*t40 + t25*t2)*t27)/p_sa;
 
   for (int i = 0; i < 2; ++i)
     if (!isfinite(zdot[i])) return 1;

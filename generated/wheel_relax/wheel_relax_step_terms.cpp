@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* M, f, q' and z' of one right-hand side, sharing their subexpressions.
- * Operations: 287 (85 add, 188 mul, 4 div, 5 neg, 4 call,
- * 1 branch); 67 temporaries. */
+ * Operations: 282 (85 add, 185 mul, 4 div, 3 neg, 4 call,
+ * 1 branch); 74 temporaries. */
 int wheel_relax_step_terms(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot) {
   (void)t;
@@ -37,73 +37,80 @@ int wheel_relax_step_terms(double t, const double* q, const double* u, const dou
   const double p_Cg = p[11];
   const double p_sk = p[12];
   const double p_sa = p[13];
-  const double t0 = q_qx*q_qy;
-  const double t1 = q_qz*q_qw;
-  const double t2 = t1 - t0;
-  const double t3 = t2*t2;
-  const double t4 = 4.0*t3;
-  const double t5 = -2.0*q_qz*q_qz;
-  const double t6 = 1.0 - 2.0*q_qx*q_qx;
-  const double t7 = t5 + t6;
-  const double t8 = t4 + t7*t7;
-  const double t9 = sqrt(t8);
-  const double t10 = 1.0/t9;
-  const double t11 = q_qz*q_qx;
-  const double t12 = q_qw*q_qy;
-  const double t13 = t11 + t12;
-  const double t14 = 2.0*u_wz;
-  const double t15 = -2.0*q_qy*q_qy;
-  const double t16 = 1.0 + t5 + t15;
-  const double t17 = -2.0*t2;
-  const double t18 = t13*t14 + t16*u_wx + u_wy*t17;
-  const double t19 = q_qz*q_qy;
-  const double t20 = q_qw*q_qx;
+  const double t0 = q_qz*q_qy;
+  const double t1 = q_qw*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = 2.0*t2;
+  const double t4 = q_qx*q_qy;
+  const double t5 = q_qz*q_qw;
+  const double t6 = t5 - t4;
+  const double t7 = t6*t6;
+  const double t8 = 4.0*t7;
+  const double t9 = -2.0*q_qz*q_qz;
+  const double t10 = 1.0 - 2.0*q_qx*q_qx;
+  const double t11 = t9 + t10;
+  const double t12 = t8 + t11*t11;
+  const double t13 = sqrt(t12);
+  const double t14 = 1.0/t13;
+  const double t15 = t14*t12;
+  const double t16 = p_r*t15;
+  const double t17 = t16 - q_z;
+  const double t18 = (t17 > 0.0 ? 1.0 : 0.0);
+  const double t19 = q_qz*q_qx;
+  const double t20 = q_qw*q_qy;
   const double t21 = t19 + t20;
-  const double t22 = t10*t21;
-  const double t23 = p_r*t22;
-  const double t24 = 2.0*t7;
-  const double t25 = t1 + t0;
-  const double t26 = 2.0*u_wx;
-  const double t27 = t19 - t20;
-  const double t28 = t25*t26 + u_wy*t7 + t27*t14;
-  const double t29 = 4.0*t2;
-  const double t30 = t10*t8;
-  const double t31 = p_r*t30;
-  const double t32 = q_z - t31;
-  const double t33 = -t32;
-  const double t34 = fmax(-p_cz*(t18*t23*t24 + t28*t29*t23 + u_vz) - t32*p_kz, 0.0)*(t33 > 0.0 ? 1.0 : 0.0);
-  const double t35 = z_kappa*(p_Ck + p_Ckn*t34);
-  const double t36 = 2.0*t21;
-  const double t37 = asin(t36)*p_Cg - z_alpha*(p_Ca + p_Can*t34);
-  const double t38 = 2.0*t2;
-  const double t39 = t10*(t7*t35 + t37*t38);
-  const double t40 = -t10*(t7*t37 + t17*t35);
-  const double t41 = p_Iyy*u_wy;
-  const double t42 = t11 - t12;
-  const double t43 = t42*t22;
-  const double t44 = 2.0*t39;
-  const double t45 = p_Ixx*u_wy;
-  const double t46 = t30 + 4.0*t10*t21*t21;
-  const double t47 = t7*p_r;
-  const double t48 = t15 + t6;
-  const double t49 = t48*t22;
-  const double t50 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t51 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t52 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t53 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t54 = (t42*t26 + u_wy*t36 + t48*u_wz)*t23;
-  const double t55 = t28*t31 + t24*t54 - u_vx;
-  const double t56 = t7*t10;
-  const double t57 = t7*q_qx + t2*q_qy;
-  const double t58 = t21/(t9*t9*t9);
-  const double t59 = t58*t29;
-  const double t60 = t2*t10;
-  const double t61 = -4.0*q_qx;
-  const double t62 = t2*q_qw - t7*q_qz;
-  const double t63 = q_qz*t22;
-  const double t64 = t7*t58;
-  const double t65 = fabs(t10*(t7*u_vx + ((t57*t59 + q_qw*t60 - q_qy*t22)*p_r*t51 + p_r*(t3*t58*t61 + q_qx*t22 - q_qz*t60)*t52 + t53*(t62*t59 - q_qy*t60 - q_qw*t22)*p_r - (q_qz*t4*t58 - t63 - q_qx*t60)*p_r*t50)*t24 + (t53*p_r*(q_qy*t56 - 4.0*t62*t64 - 4.0*t63) + t52*(t10*q_qz + q_qx*t59)*t47 + t50*(q_qz*t59 - t10*q_qx)*t47 - p_r*(q_qw*t56 + 4.0*t57*t64 + t22*t61)*t51)*t38 + u_vy*t38));
-  const double t66 = t29*t54 - t18*t31 - u_vy;
+  const double t22 = 2.0*u_wz;
+  const double t23 = -2.0*q_qy*q_qy;
+  const double t24 = 1.0 + t9 + t23;
+  const double t25 = -2.0*t6;
+  const double t26 = t21*t22 + t24*u_wx + u_wy*t25;
+  const double t27 = t14*t2;
+  const double t28 = p_r*t27;
+  const double t29 = 2.0*t11;
+  const double t30 = t28*t29;
+  const double t31 = t5 + t4;
+  const double t32 = 2.0*u_wx;
+  const double t33 = t0 - t1;
+  const double t34 = t31*t32 + u_wy*t11 + t33*t22;
+  const double t35 = 4.0*t6;
+  const double t36 = t18*fmax(t17*p_kz - p_cz*(t26*t30 + t34*t35*t28 + u_vz), 0.0);
+  const double t37 = asin(t3)*p_Cg - (p_Ca + p_Can*t36)*z_alpha;
+  const double t38 = 2.0*t6;
+  const double t39 = (p_Ckn*t36 + p_Ck)*z_kappa;
+  const double t40 = t37*t38 + t11*t39;
+  const double t41 = t14*t18;
+  const double t42 = t11*t37 + t25*t39;
+  const double t43 = p_Iyy*u_wy;
+  const double t44 = t19 - t20;
+  const double t45 = t44*t27;
+  const double t46 = p_r*t41;
+  const double t47 = t42*t46;
+  const double t48 = t40*t46;
+  const double t49 = p_Ixx*u_wy;
+  const double t50 = t15 + 4.0*t14*t2*t2;
+  const double t51 = t23 + t10;
+  const double t52 = t51*t27;
+  const double t53 = -4.0*t28;
+  const double t54 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
+  const double t55 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
+  const double t56 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t57 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
+  const double t58 = t44*t32 + t3*u_wy + t51*u_wz;
+  const double t59 = t16*t34 + t58*t30 - u_vx;
+  const double t60 = t16*t26 + t6*t58*t53 + u_vy;
+  const double t61 = t2/(t13*t13*t13);
+  const double t62 = -4.0*q_qx;
+  const double t63 = t6*t14;
+  const double t64 = t6*q_qw - t11*q_qz;
+  const double t65 = t61*t35;
+  const double t66 = p_r*t57;
+  const double t67 = t11*q_qx + t6*q_qy;
+  const double t68 = p_r*t55;
+  const double t69 = q_qz*t27;
+  const double t70 = t11*p_r;
+  const double t71 = t11*t61;
+  const double t72 = t11*t14;
+  const double t73 = fabs((t11*u_vx + ((t7*t61*t62 + q_qx*t27 - q_qz*t63)*p_r*t56 + (t64*t65 - q_qy*t63 - q_qw*t27)*t66 + (t67*t65 + q_qw*t63 - q_qy*t27)*t68 - (q_qz*t8*t61 - t69 - q_qx*t63)*p_r*t54)*t29 + (t54*(q_qz*t65 - t14*q_qx)*t70 + t56*(t14*q_qz + q_qx*t65)*t70 + (q_qy*t72 - 4.0*t64*t71 - 4.0*t69)*t66 - (q_qw*t72 + 4.0*t67*t71 + t27*t62)*t68)*t38 + u_vy*t38)*t14);
 
   if (mass_matrix) {
   mass_matrix[0] = p_m;
@@ -147,12 +154,12 @@ int wheel_relax_step_terms(double t, const double* q, const double* u, const dou
     if (!isfinite(mass_matrix[i])) return 1;
   }
   if (forcing) {
-  forcing[0] = t39;
-  forcing[1] = t40;
-  forcing[2] = t34 - p_g*p_m;
-  forcing[3] = 2.0*(t7*t16 + t25*t29)*t23*t34 + u_wz*t41 + t40*(t16*t30 - 8.0*t2*t43)*p_r - p_r*(t24*t43 + t25*t30)*t44 - u_wz*t45;
-  forcing[4] = -2.0*t40*t46*t2*p_r - t46*t47*t39;
-  forcing[5] = 4.0*(t7*t13 + t27*t38)*t23*t34 + u_wx*t45 - u_wx*t41 - (t7*t49 + t27*t30)*p_r*t44 - 2.0*t40*p_r*(t38*t49 - t13*t30);
+  forcing[0] = t40*t41;
+  forcing[1] = -t42*t41;
+  forcing[2] = t36 - p_g*p_m;
+  forcing[3] = u_wz*t43 + 2.0*(t11*t24 + t31*t35)*t28*t36 - (t24*t15 - 8.0*t6*t45)*t47 - 2.0*(t29*t45 + t31*t15)*t48 - u_wz*t49;
+  forcing[4] = -t11*t50*t48 - t50*t25*t47;
+  forcing[5] = 2.0*(t38*t52 - t21*t15)*t47 + u_wx*t49 - 2.0*(t11*t52 + t33*t15)*t48 - u_wx*t43 - (t11*t21 + t33*t38)*t36*t53;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;
@@ -161,17 +168,17 @@ int wheel_relax_step_terms(double t, const double* q, const double* u, const dou
   qdot[0] = u_vx;
   qdot[1] = u_vy;
   qdot[2] = u_vz;
-  qdot[3] = -0.5*t50;
-  qdot[4] = -0.5*t51;
-  qdot[5] = 0.5*t52;
-  qdot[6] = 0.5*t53;
+  qdot[3] = -0.5*t54;
+  qdot[4] = -0.5*t55;
+  qdot[5] = 0.5*t56;
+  qdot[6] = 0.5*t57;
 
   for (int i = 0; i < 7; ++i)
     if (!isfinite(qdot[i])) return 1;
   }
   if (zdot) {
-  zdot[0] = -(z_kappa*t65 - t55*t56 - 2.0*t66*t60)/p_sk;
-  zdot[1] = -(2.0*t55*t60 + t65*z_alpha - t66*t56)/p_sa;
+  zdot[0] = ((t11*t59 + t60*t25)*t41 - z_kappa*t73)/p_sk;
+  zdot[1] = -(z_alpha*t73 + (t59*t38 + t60*t11)*t41)/p_sa;
 
   for (int i = 0; i < 2; ++i)
     if (!isfinite(zdot[i])) return 1;

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Mass matrix and forcing together, sharing their subexpressions.
- * Operations: 180 (52 add, 117 mul, 2 div, 3 neg, 5 call,
- * 1 branch); 49 temporaries. */
+ * Operations: 184 (52 add, 121 mul, 2 div, 3 neg, 5 call,
+ * 1 branch); 54 temporaries. */
 int wheel_vax_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing) {
   (void)t;
@@ -35,55 +35,60 @@ int wheel_vax_dynamics(double t, const double* q, const double* u, const double*
   const double p_Can = p[10];
   const double p_Cg = p[11];
   const double p_eps = p[12];
-  const double t0 = q_qx*q_qy;
-  const double t1 = q_qz*q_qw;
-  const double t2 = t1 - t0;
-  const double t3 = -2.0*q_qz*q_qz;
-  const double t4 = 1.0 - 2.0*q_qx*q_qx;
-  const double t5 = t3 + t4;
-  const double t6 = 4.0*t2*t2 + t5*t5;
-  const double t7 = 1.0/sqrt(t6);
-  const double t8 = q_qz*q_qy;
-  const double t9 = q_qw*q_qx;
-  const double t10 = t8 + t9;
-  const double t11 = 2.0*t10;
-  const double t12 = t1 + t0;
-  const double t13 = 2.0*u_wx;
-  const double t14 = t8 - t9;
-  const double t15 = 2.0*u_wz;
-  const double t16 = t12*t13 + u_wy*t5 + t14*t15;
-  const double t17 = t7*t6;
-  const double t18 = p_r*t17;
-  const double t19 = 2.0*t5;
+  const double t0 = q_qz*q_qy;
+  const double t1 = q_qw*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = 2.0*t2;
+  const double t4 = q_qx*q_qy;
+  const double t5 = q_qz*q_qw;
+  const double t6 = t5 - t4;
+  const double t7 = -2.0*q_qz*q_qz;
+  const double t8 = 1.0 - 2.0*q_qx*q_qx;
+  const double t9 = t7 + t8;
+  const double t10 = 4.0*t6*t6 + t9*t9;
+  const double t11 = 1.0/sqrt(t10);
+  const double t12 = t11*p_r;
+  const double t13 = t10*t12;
+  const double t14 = t5 + t4;
+  const double t15 = 2.0*u_wx;
+  const double t16 = t0 - t1;
+  const double t17 = 2.0*u_wz;
+  const double t18 = t14*t15 + u_wy*t9 + t16*t17;
+  const double t19 = t9*t3;
   const double t20 = q_qw*q_qy;
   const double t21 = q_qz*q_qx;
   const double t22 = t21 - t20;
   const double t23 = -2.0*q_qy*q_qy;
-  const double t24 = t23 + t4;
-  const double t25 = t7*t10;
-  const double t26 = p_r*t25;
-  const double t27 = (t22*t13 + t11*u_wy + t24*u_wz)*t26;
-  const double t28 = t16*t18 + t19*t27 - u_vx;
-  const double t29 = -2.0*t2;
-  const double t30 = t21 + t20;
-  const double t31 = 1.0 + t3 + t23;
-  const double t32 = t30*t15 + t31*u_wx + u_wy*t29;
-  const double t33 = 4.0*t2;
-  const double t34 = t33*t27 - t32*t18 - u_vy;
-  const double t35 = 2.0*t2;
-  const double t36 = 1.0/(fabs(t7*(t5*u_vx + u_vy*t35)) + p_eps);
-  const double t37 = q_z - t18;
-  const double t38 = -t37;
-  const double t39 = fmax(-p_cz*(t32*t26*t19 + t16*t26*t33 + u_vz) - t37*p_kz, 0.0)*(t38 > 0.0 ? 1.0 : 0.0);
-  const double t40 = asin(t11)*p_Cg - atan((t28*t29 + t5*t34)*t7*t36)*(p_Ca + p_Can*t39);
-  const double t41 = t7*t36*(p_Ck + p_Ckn*t39)*(t34*t35 + t28*t5);
-  const double t42 = t7*(t40*t35 + t5*t41);
-  const double t43 = t7*(t35*t41 - t5*t40);
-  const double t44 = p_Iyy*u_wy;
-  const double t45 = t22*t25;
-  const double t46 = p_Ixx*u_wy;
-  const double t47 = p_r*(t17 + 4.0*t7*t10*t10);
-  const double t48 = t24*t25;
+  const double t24 = t23 + t8;
+  const double t25 = (t22*t15 + t3*u_wy + t24*u_wz)*t12;
+  const double t26 = t13*t18 + t19*t25 - u_vx;
+  const double t27 = 2.0*t6;
+  const double t28 = t21 + t20;
+  const double t29 = 1.0 + t7 + t23;
+  const double t30 = -2.0*t6;
+  const double t31 = t28*t17 + t29*u_wx + u_wy*t30;
+  const double t32 = t6*t2;
+  const double t33 = t13*t31 + u_vy - 4.0*t32*t25;
+  const double t34 = 1.0/(fabs(t11*(t9*u_vx + u_vy*t27)) + p_eps);
+  const double t35 = t11*t34;
+  const double t36 = t13 - q_z;
+  const double t37 = (t36 > 0.0 ? 1.0 : 0.0);
+  const double t38 = fmax(t36*p_kz - p_cz*(t31*t12*t19 + 4.0*t18*t12*t32 + u_vz), 0.0);
+  const double t39 = t37*t38;
+  const double t40 = asin(t3)*p_Cg - atan(-(t26*t27 + t33*t9)*t35)*(p_Ca + p_Can*t39);
+  const double t41 = t9*t11;
+  const double t42 = (t9*t26 + t33*t30)*(p_Ckn*t39 + p_Ck);
+  const double t43 = t40*t27 + t34*t41*t42;
+  const double t44 = t11*t37;
+  const double t45 = t9*t40 + t30*t35*t42;
+  const double t46 = p_Iyy*u_wy;
+  const double t47 = t11*t10;
+  const double t48 = t37*t12;
+  const double t49 = t45*t48;
+  const double t50 = t43*t48;
+  const double t51 = t38*t48;
+  const double t52 = p_Ixx*u_wy;
+  const double t53 = t47 + 4.0*t11*t2*t2;
 
   if (mass_matrix) {
   mass_matrix[0] = p_m;
@@ -127,12 +132,12 @@ int wheel_vax_dynamics(double t, const double* q, const double* u, const double*
     if (!isfinite(mass_matrix[i])) return 1;
   }
   if (forcing) {
-  forcing[0] = t42;
-  forcing[1] = t43;
+  forcing[0] = t43*t44;
+  forcing[1] = -t45*t44;
   forcing[2] = t39 - p_g*p_m;
-  forcing[3] = u_wz*t44 + 2.0*(t5*t31 + t12*t33)*t26*t39 + (t31*t17 - 8.0*t2*t45)*p_r*t43 - 2.0*t42*p_r*(t19*t45 + t12*t17) - u_wz*t46;
-  forcing[4] = -t42*t5*t47 - 2.0*t2*t47*t43;
-  forcing[5] = 4.0*(t5*t30 + t14*t35)*t26*t39 + u_wx*t46 - u_wx*t44 - 2.0*t42*(t5*t48 + t14*t17)*p_r - 2.0*t43*p_r*(t35*t48 - t30*t17);
+  forcing[3] = u_wz*t46 + t3*(t9*t29 + 4.0*t6*t14)*t51 - (t29*t47 - 8.0*t11*t22*t32)*t49 - 2.0*(t3*t22*t41 + t14*t47)*t50 - u_wz*t52;
+  forcing[4] = -t9*t53*t50 - t53*t30*t49;
+  forcing[5] = 4.0*t2*(t9*t28 + t16*t27)*t51 + u_wx*t52 + 2.0*(t6*t11*t3*t24 - t28*t47)*t49 - u_wx*t46 - 2.0*(t2*t24*t41 + t16*t47)*t50;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;

@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Named outputs (see the outputs table).
- * Operations: 251 (76 add, 159 mul, 3 div, 6 neg, 6 call,
+ * Operations: 250 (76 add, 159 mul, 3 div, 5 neg, 6 call,
  * 1 branch); 64 temporaries. */
 int wheel_vax_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y) {
@@ -52,24 +52,24 @@ int wheel_vax_outputs(double t, const double* q, const double* u, const double* 
   const double t12 = 2.0*t11;
   const double t13 = t7*t10;
   const double t14 = u_vy*t12 + u_vx*t13;
-  const double t15 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t16 = t2*q_qw - t7*q_qz;
-  const double t17 = q_qz*q_qy;
-  const double t18 = q_qw*q_qx;
-  const double t19 = t17 + t18;
-  const double t20 = t19/(t9*t9*t9);
-  const double t21 = t7*t20;
-  const double t22 = t10*t19;
-  const double t23 = q_qz*t22;
-  const double t24 = t7*q_qx + t2*q_qy;
-  const double t25 = -4.0*q_qx;
-  const double t26 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t27 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t28 = 4.0*t2;
-  const double t29 = t20*t28;
+  const double t15 = q_qz*q_qy;
+  const double t16 = q_qw*q_qx;
+  const double t17 = t15 + t16;
+  const double t18 = t17/(t9*t9*t9);
+  const double t19 = -4.0*q_qx;
+  const double t20 = t10*t17;
+  const double t21 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t22 = t2*q_qw - t7*q_qz;
+  const double t23 = 4.0*t2;
+  const double t24 = t18*t23;
+  const double t25 = p_r*(u_wy*q_qx + u_wz*q_qw - u_wx*q_qy);
+  const double t26 = t7*q_qx + t2*q_qy;
+  const double t27 = p_r*(u_wy*q_qz - q_qw*u_wx - u_wz*q_qy);
+  const double t28 = q_qz*t20;
+  const double t29 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
   const double t30 = t7*p_r;
-  const double t31 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t32 = (t15*p_r*(q_qy*t13 - 4.0*t16*t21 - 4.0*t23) + t27*(t10*q_qz + q_qx*t29)*t30 + t31*(q_qz*t29 - t10*q_qx)*t30 - p_r*(q_qw*t13 + 4.0*t24*t21 + t22*t25)*t26)*t12 + 2.0*((t24*t29 + q_qw*t11 - q_qy*t22)*p_r*t26 + p_r*(t3*t20*t25 + q_qx*t22 - q_qz*t11)*t27 + t15*(t16*t29 - q_qy*t11 - q_qw*t22)*p_r - (q_qz*t4*t20 - t23 - q_qx*t11)*p_r*t31)*t13;
+  const double t31 = t7*t18;
+  const double t32 = 2.0*((t3*t18*t19 + q_qx*t20 - q_qz*t11)*p_r*t21 + (t22*t24 - q_qy*t11 - q_qw*t20)*t25 + (t26*t24 + q_qw*t11 - q_qy*t20)*t27 - (q_qz*t4*t18 - t28 - q_qx*t11)*p_r*t29)*t13 + (t29*(q_qz*t24 - t10*q_qx)*t30 + t21*(t10*q_qz + q_qx*t24)*t30 + (q_qy*t13 - 4.0*t22*t31 - 4.0*t28)*t25 - (q_qw*t13 + 4.0*t26*t31 + t20*t19)*t27)*t12;
   const double t33 = q_qz*q_qx;
   const double t34 = q_qw*q_qy;
   const double t35 = 2.0*u_wz;
@@ -77,49 +77,49 @@ int wheel_vax_outputs(double t, const double* q, const double* u, const double* 
   const double t37 = -2.0*t2;
   const double t38 = (t33 + t34)*t35 + (1.0 + t5 + t36)*u_wx + u_wy*t37;
   const double t39 = 2.0*u_wx;
-  const double t40 = 2.0*t19;
+  const double t40 = 2.0*t17;
   const double t41 = (t33 - t34)*t39 + u_wy*t40 + (t36 + t6)*u_wz;
-  const double t42 = t10*t8;
-  const double t43 = (t1 + t0)*t39 + u_wy*t7 + (t17 - t18)*t35;
-  const double t44 = p_r*t22;
+  const double t42 = t8*t10;
+  const double t43 = (t1 + t0)*t39 + u_wy*t7 + (t15 - t16)*t35;
+  const double t44 = p_r*t20;
   const double t45 = p_r*t42;
-  const double t46 = t28*t44;
-  const double t47 = t41*t46 - t38*t45 - u_vy;
-  const double t48 = 2.0*t44*t7;
-  const double t49 = t43*t45 + t41*t48 - u_vx;
-  const double t50 = t10*(2.0*t2*t47 + t49*t7);
-  const double t51 = -(t49*t37 + t7*t47)*t10;
+  const double t46 = 2.0*t44*t7;
+  const double t47 = t43*t45 + t41*t46 - u_vx;
+  const double t48 = -4.0*t44*t2;
+  const double t49 = t38*t45 + t41*t48 + u_vy;
+  const double t50 = t10*(t7*t47 + t49*t37);
+  const double t51 = t10*(2.0*t47*t2 + t49*t7);
   const double t52 = 1.0/(fabs(t14) + p_eps);
-  const double t53 = t50*t52;
+  const double t53 = t52*t50;
   const double t54 = atan(-t51*t52);
-  const double t55 = q_z - t45;
-  const double t56 = -t55;
-  const double t57 = fmax(-p_cz*(t38*t48 + t43*t46 + u_vz) - t55*p_kz, 0.0)*(t56 > 0.0 ? 1.0 : 0.0);
+  const double t55 = t45 - q_z;
+  const double t56 = (t55 > 0.0 ? 1.0 : 0.0);
+  const double t57 = t56*fmax(t55*p_kz - p_cz*(t38*t46 + t43*t44*t23 + u_vz), 0.0);
   const double t58 = asin(t40);
   const double t59 = 0.5*p_Ixx;
   const double t60 = 0.5*p_Iyy*u_wy*u_wy + u_wx*u_wx*t59 + u_wz*u_wz*t59 + 0.5*(u_vy*u_vy + u_vx*u_vx + u_vz*u_vz)*p_m;
   const double t61 = p_g*q_z*p_m;
-  const double t62 = fmax(t56, 0.0);
-  const double t63 = 0.5*t62*t62*p_kz;
+  const double t62 = fmax(t55, 0.0);
+  const double t63 = 0.5*p_kz*t62*t62;
 
 
   y[0] = t14;
   y[1] = t14 + t32;
   y[2] = t32;
-  y[3] = -2.0*(t38*t22*t28 + t41*t42 - 2.0*t7*t43*t22)*t44;
+  y[3] = -2.0*(t38*t20*t23 + t41*t42 - 2.0*t7*t43*t20)*t44;
   y[4] = -t50;
   y[5] = t51;
   y[6] = t53;
   y[7] = t54;
-  y[8] = t53*(p_Ck + p_Ckn*t57);
-  y[9] = t54*(p_Ca + p_Can*t57) - t58*p_Cg;
+  y[8] = t53*t56*(p_Ckn*t57 + p_Ck);
+  y[9] = -(t58*p_Cg - (p_Ca + p_Can*t57)*t54)*t56;
   y[10] = t57;
-  y[11] = t55;
+  y[11] = -t55;
   y[12] = t9;
   y[13] = -t58;
   y[14] = u_wy;
-  y[15] = q_x - 4.0*t2*t44;
-  y[16] = t48 + q_y;
+  y[15] = t48 + q_x;
+  y[16] = t46 + q_y;
   y[17] = t60;
   y[18] = t61;
   y[19] = t63;

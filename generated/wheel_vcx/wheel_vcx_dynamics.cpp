@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Mass matrix and forcing together, sharing their subexpressions.
- * Operations: 282 (84 add, 185 mul, 3 div, 4 neg, 5 call,
- * 1 branch); 66 temporaries. */
+ * Operations: 277 (84 add, 182 mul, 3 div, 2 neg, 5 call,
+ * 1 branch); 73 temporaries. */
 int wheel_vcx_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing) {
   (void)t;
@@ -35,72 +35,79 @@ int wheel_vcx_dynamics(double t, const double* q, const double* u, const double*
   const double p_Can = p[10];
   const double p_Cg = p[11];
   const double p_eps = p[12];
-  const double t0 = q_qx*q_qy;
-  const double t1 = q_qz*q_qw;
-  const double t2 = t1 - t0;
-  const double t3 = t2*t2;
-  const double t4 = 4.0*t3;
-  const double t5 = -2.0*q_qz*q_qz;
-  const double t6 = 1.0 - 2.0*q_qx*q_qx;
-  const double t7 = t5 + t6;
-  const double t8 = t4 + t7*t7;
-  const double t9 = sqrt(t8);
-  const double t10 = 1.0/t9;
-  const double t11 = t7*t10;
-  const double t12 = q_qz*q_qx;
-  const double t13 = q_qw*q_qy;
-  const double t14 = t12 + t13;
-  const double t15 = 2.0*u_wz;
-  const double t16 = -2.0*q_qy*q_qy;
-  const double t17 = 1.0 + t5 + t16;
-  const double t18 = -2.0*t2;
-  const double t19 = t14*t15 + t17*u_wx + u_wy*t18;
-  const double t20 = t10*t8;
-  const double t21 = p_r*t20;
-  const double t22 = 4.0*t2;
-  const double t23 = t12 - t13;
-  const double t24 = 2.0*u_wx;
-  const double t25 = q_qz*q_qy;
-  const double t26 = q_qw*q_qx;
-  const double t27 = t25 + t26;
-  const double t28 = 2.0*t27;
-  const double t29 = t16 + t6;
-  const double t30 = t10*t27;
-  const double t31 = p_r*t30;
-  const double t32 = (t23*t24 + u_wy*t28 + t29*u_wz)*t31;
-  const double t33 = t22*t32 - t19*t21 - u_vy;
-  const double t34 = 2.0*t2;
-  const double t35 = t1 + t0;
-  const double t36 = t25 - t26;
-  const double t37 = t35*t24 + u_wy*t7 + t36*t15;
-  const double t38 = 2.0*t7;
-  const double t39 = t37*t21 + t38*t32 - u_vx;
-  const double t40 = q_z - t21;
-  const double t41 = -t40;
-  const double t42 = fmax(-p_cz*(t19*t31*t38 + t37*t22*t31 + u_vz) - t40*p_kz, 0.0)*(t41 > 0.0 ? 1.0 : 0.0);
-  const double t43 = t7*q_qx + t2*q_qy;
-  const double t44 = t27/(t9*t9*t9);
-  const double t45 = t44*t22;
-  const double t46 = t2*t10;
-  const double t47 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t48 = -4.0*q_qx;
-  const double t49 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t50 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t51 = t2*q_qw - t7*q_qz;
-  const double t52 = q_qz*t30;
-  const double t53 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t54 = t7*t44;
-  const double t55 = t7*p_r;
-  const double t56 = 1.0/(fabs(t10*(t7*u_vx + ((t43*t45 + q_qw*t46 - q_qy*t30)*p_r*t47 + p_r*(t3*t44*t48 + q_qx*t30 - q_qz*t46)*t49 + t50*(t51*t45 - q_qy*t46 - q_qw*t30)*p_r - (q_qz*t4*t44 - t52 - q_qx*t46)*p_r*t53)*t38 + (t50*p_r*(q_qy*t11 - 4.0*t51*t54 - 4.0*t52) + t49*(t10*q_qz + q_qx*t45)*t55 + t53*(q_qz*t45 - t10*q_qx)*t55 - p_r*(q_qw*t11 + 4.0*t43*t54 + t30*t48)*t47)*t34 + u_vy*t34)) + p_eps);
-  const double t57 = (t33*t34 + t39*t7)*(p_Ck + p_Ckn*t42)*t56;
-  const double t58 = asin(t28)*p_Cg - (p_Ca + p_Can*t42)*atan((t39*t18 + t7*t33)*t10*t56);
-  const double t59 = t10*(t11*t57 + t58*t34);
-  const double t60 = -t10*(t7*t58 - 2.0*t46*t57);
-  const double t61 = p_Iyy*u_wy;
-  const double t62 = t23*t30;
-  const double t63 = p_Ixx*u_wy;
-  const double t64 = t20 + 4.0*t10*t27*t27;
-  const double t65 = t29*t30;
+  const double t0 = q_qz*q_qy;
+  const double t1 = q_qw*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = 2.0*t2;
+  const double t4 = q_qx*q_qy;
+  const double t5 = q_qz*q_qw;
+  const double t6 = t5 - t4;
+  const double t7 = t6*t6;
+  const double t8 = 4.0*t7;
+  const double t9 = -2.0*q_qz*q_qz;
+  const double t10 = 1.0 - 2.0*q_qx*q_qx;
+  const double t11 = t9 + t10;
+  const double t12 = t8 + t11*t11;
+  const double t13 = sqrt(t12);
+  const double t14 = 1.0/t13;
+  const double t15 = t14*p_r;
+  const double t16 = t12*t15;
+  const double t17 = t16 - q_z;
+  const double t18 = (t17 > 0.0 ? 1.0 : 0.0);
+  const double t19 = q_qz*q_qx;
+  const double t20 = q_qw*q_qy;
+  const double t21 = t19 + t20;
+  const double t22 = 2.0*u_wz;
+  const double t23 = -2.0*q_qy*q_qy;
+  const double t24 = 1.0 + t9 + t23;
+  const double t25 = -2.0*t6;
+  const double t26 = t21*t22 + t24*u_wx + u_wy*t25;
+  const double t27 = t14*t2;
+  const double t28 = p_r*t27;
+  const double t29 = 2.0*t11;
+  const double t30 = t28*t29;
+  const double t31 = t5 + t4;
+  const double t32 = 2.0*u_wx;
+  const double t33 = t0 - t1;
+  const double t34 = t31*t32 + u_wy*t11 + t33*t22;
+  const double t35 = 4.0*t6;
+  const double t36 = t18*fmax(t17*p_kz - p_cz*(t26*t30 + t34*t35*t28 + u_vz), 0.0);
+  const double t37 = t2/(t13*t13*t13);
+  const double t38 = -4.0*q_qx;
+  const double t39 = t6*t14;
+  const double t40 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t41 = t6*q_qw - t11*q_qz;
+  const double t42 = t37*t35;
+  const double t43 = p_r*(u_wy*q_qx + u_wz*q_qw - u_wx*q_qy);
+  const double t44 = t11*q_qx + t6*q_qy;
+  const double t45 = p_r*(u_wy*q_qz - q_qw*u_wx - u_wz*q_qy);
+  const double t46 = q_qz*t27;
+  const double t47 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
+  const double t48 = t11*p_r;
+  const double t49 = t11*t37;
+  const double t50 = t11*t14;
+  const double t51 = 2.0*t6;
+  const double t52 = 1.0/(fabs((t11*u_vx + ((t7*t37*t38 + q_qx*t27 - q_qz*t39)*p_r*t40 + (t41*t42 - q_qy*t39 - q_qw*t27)*t43 + (t44*t42 + q_qw*t39 - q_qy*t27)*t45 - (q_qz*t8*t37 - t46 - q_qx*t39)*p_r*t47)*t29 + (t47*(q_qz*t42 - t14*q_qx)*t48 + t40*(t14*q_qz + q_qx*t42)*t48 + (q_qy*t50 - 4.0*t41*t49 - 4.0*t46)*t43 - (q_qw*t50 + 4.0*t44*t49 + t27*t38)*t45)*t51 + u_vy*t51)*t14) + p_eps);
+  const double t53 = t19 - t20;
+  const double t54 = t23 + t10;
+  const double t55 = t53*t32 + t3*u_wy + t54*u_wz;
+  const double t56 = t16*t34 + t55*t30 - u_vx;
+  const double t57 = -4.0*t28;
+  const double t58 = t16*t26 + t6*t55*t57 + u_vy;
+  const double t59 = asin(t3)*p_Cg - (p_Ca + p_Can*t36)*atan(-t14*t52*(t56*t51 + t58*t11));
+  const double t60 = (p_Ckn*t36 + p_Ck)*t52*(t11*t56 + t58*t25);
+  const double t61 = t59*t51 + t50*t60;
+  const double t62 = t14*t18;
+  const double t63 = t59*t11 - 2.0*t39*t60;
+  const double t64 = p_Iyy*u_wy;
+  const double t65 = t14*t12;
+  const double t66 = t53*t27;
+  const double t67 = t18*t15;
+  const double t68 = t63*t67;
+  const double t69 = t61*t67;
+  const double t70 = p_Ixx*u_wy;
+  const double t71 = t65 + 4.0*t14*t2*t2;
+  const double t72 = t54*t27;
 
   if (mass_matrix) {
   mass_matrix[0] = p_m;
@@ -144,12 +151,12 @@ int wheel_vcx_dynamics(double t, const double* q, const double* u, const double*
     if (!isfinite(mass_matrix[i])) return 1;
   }
   if (forcing) {
-  forcing[0] = t59;
-  forcing[1] = t60;
-  forcing[2] = t42 - p_g*p_m;
-  forcing[3] = u_wz*t61 + 2.0*(t7*t17 + t35*t22)*t31*t42 + (t17*t20 - 8.0*t2*t62)*p_r*t60 - 2.0*p_r*(t38*t62 + t35*t20)*t59 - u_wz*t63;
-  forcing[4] = -t64*t55*t59 - 2.0*t64*t2*p_r*t60;
-  forcing[5] = 4.0*(t7*t14 + t36*t34)*t31*t42 + u_wx*t63 - 2.0*t60*p_r*(t34*t65 - t14*t20) - u_wx*t61 - 2.0*(t7*t65 + t36*t20)*p_r*t59;
+  forcing[0] = t61*t62;
+  forcing[1] = -t63*t62;
+  forcing[2] = t36 - p_g*p_m;
+  forcing[3] = u_wz*t64 + 2.0*(t11*t24 + t31*t35)*t28*t36 - (t24*t65 - 8.0*t6*t66)*t68 - 2.0*(t29*t66 + t31*t65)*t69 - u_wz*t70;
+  forcing[4] = t71*t51*t68 - t11*t71*t69;
+  forcing[5] = u_wx*t70 + 2.0*(t51*t72 - t21*t65)*t68 - u_wx*t64 - 2.0*(t11*t72 + t33*t65)*t69 - (t11*t21 + t33*t51)*t36*t57;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;

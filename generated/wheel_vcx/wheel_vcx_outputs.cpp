@@ -4,7 +4,7 @@
 #include <math.h>
 
 /* Named outputs (see the outputs table).
- * Operations: 251 (76 add, 159 mul, 3 div, 6 neg, 6 call,
+ * Operations: 250 (76 add, 159 mul, 3 div, 5 neg, 6 call,
  * 1 branch); 65 temporaries. */
 int wheel_vcx_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y) {
@@ -52,24 +52,24 @@ int wheel_vcx_outputs(double t, const double* q, const double* u, const double* 
   const double t12 = 2.0*t11;
   const double t13 = t7*t10;
   const double t14 = u_vy*t12 + u_vx*t13;
-  const double t15 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t16 = t2*q_qw - t7*q_qz;
-  const double t17 = q_qz*q_qy;
-  const double t18 = q_qw*q_qx;
-  const double t19 = t17 + t18;
-  const double t20 = t19/(t9*t9*t9);
-  const double t21 = t7*t20;
-  const double t22 = t10*t19;
-  const double t23 = q_qz*t22;
-  const double t24 = t7*q_qx + t2*q_qy;
-  const double t25 = -4.0*q_qx;
-  const double t26 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t27 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t28 = 4.0*t2;
-  const double t29 = t20*t28;
+  const double t15 = q_qz*q_qy;
+  const double t16 = q_qw*q_qx;
+  const double t17 = t15 + t16;
+  const double t18 = t17/(t9*t9*t9);
+  const double t19 = -4.0*q_qx;
+  const double t20 = t10*t17;
+  const double t21 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t22 = t2*q_qw - t7*q_qz;
+  const double t23 = 4.0*t2;
+  const double t24 = t18*t23;
+  const double t25 = p_r*(u_wy*q_qx + u_wz*q_qw - u_wx*q_qy);
+  const double t26 = t7*q_qx + t2*q_qy;
+  const double t27 = p_r*(u_wy*q_qz - q_qw*u_wx - u_wz*q_qy);
+  const double t28 = q_qz*t20;
+  const double t29 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
   const double t30 = t7*p_r;
-  const double t31 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t32 = (t15*p_r*(q_qy*t13 - 4.0*t16*t21 - 4.0*t23) + t27*(t10*q_qz + q_qx*t29)*t30 + t31*(q_qz*t29 - t10*q_qx)*t30 - p_r*(q_qw*t13 + 4.0*t24*t21 + t22*t25)*t26)*t12 + 2.0*((t24*t29 + q_qw*t11 - q_qy*t22)*p_r*t26 + p_r*(t3*t20*t25 + q_qx*t22 - q_qz*t11)*t27 + t15*(t16*t29 - q_qy*t11 - q_qw*t22)*p_r - (q_qz*t4*t20 - t23 - q_qx*t11)*p_r*t31)*t13;
+  const double t31 = t7*t18;
+  const double t32 = 2.0*((t3*t18*t19 + q_qx*t20 - q_qz*t11)*p_r*t21 + (t22*t24 - q_qy*t11 - q_qw*t20)*t25 + (t26*t24 + q_qw*t11 - q_qy*t20)*t27 - (q_qz*t4*t18 - t28 - q_qx*t11)*p_r*t29)*t13 + (t29*(q_qz*t24 - t10*q_qx)*t30 + t21*(t10*q_qz + q_qx*t24)*t30 + (q_qy*t13 - 4.0*t22*t31 - 4.0*t28)*t25 - (q_qw*t13 + 4.0*t26*t31 + t20*t19)*t27)*t12;
   const double t33 = t14 + t32;
   const double t34 = q_qz*q_qx;
   const double t35 = q_qw*q_qy;
@@ -78,49 +78,49 @@ int wheel_vcx_outputs(double t, const double* q, const double* u, const double* 
   const double t38 = -2.0*t2;
   const double t39 = (t34 + t35)*t36 + (1.0 + t5 + t37)*u_wx + u_wy*t38;
   const double t40 = 2.0*u_wx;
-  const double t41 = 2.0*t19;
+  const double t41 = 2.0*t17;
   const double t42 = (t34 - t35)*t40 + u_wy*t41 + (t37 + t6)*u_wz;
-  const double t43 = t10*t8;
-  const double t44 = (t1 + t0)*t40 + u_wy*t7 + (t17 - t18)*t36;
-  const double t45 = p_r*t22;
+  const double t43 = t8*t10;
+  const double t44 = (t1 + t0)*t40 + u_wy*t7 + (t15 - t16)*t36;
+  const double t45 = p_r*t20;
   const double t46 = p_r*t43;
-  const double t47 = t28*t45;
-  const double t48 = t42*t47 - t39*t46 - u_vy;
-  const double t49 = 2.0*t45*t7;
-  const double t50 = t44*t46 + t42*t49 - u_vx;
-  const double t51 = t10*(2.0*t2*t48 + t50*t7);
-  const double t52 = -(t50*t38 + t7*t48)*t10;
+  const double t47 = 2.0*t45*t7;
+  const double t48 = t44*t46 + t42*t47 - u_vx;
+  const double t49 = -4.0*t45*t2;
+  const double t50 = t39*t46 + t42*t49 + u_vy;
+  const double t51 = t10*(t7*t48 + t50*t38);
+  const double t52 = t10*(2.0*t48*t2 + t50*t7);
   const double t53 = 1.0/(fabs(t33) + p_eps);
-  const double t54 = t51*t53;
+  const double t54 = t53*t51;
   const double t55 = atan(-t52*t53);
-  const double t56 = q_z - t46;
-  const double t57 = -t56;
-  const double t58 = fmax(-p_cz*(t39*t49 + t44*t47 + u_vz) - t56*p_kz, 0.0)*(t57 > 0.0 ? 1.0 : 0.0);
+  const double t56 = t46 - q_z;
+  const double t57 = (t56 > 0.0 ? 1.0 : 0.0);
+  const double t58 = t57*fmax(t56*p_kz - p_cz*(t39*t47 + t44*t45*t23 + u_vz), 0.0);
   const double t59 = asin(t41);
   const double t60 = 0.5*p_Ixx;
   const double t61 = 0.5*p_Iyy*u_wy*u_wy + u_wx*u_wx*t60 + u_wz*u_wz*t60 + 0.5*(u_vy*u_vy + u_vx*u_vx + u_vz*u_vz)*p_m;
   const double t62 = p_g*q_z*p_m;
-  const double t63 = fmax(t57, 0.0);
-  const double t64 = 0.5*t63*t63*p_kz;
+  const double t63 = fmax(t56, 0.0);
+  const double t64 = 0.5*p_kz*t63*t63;
 
 
   y[0] = t14;
   y[1] = t33;
   y[2] = t32;
-  y[3] = -2.0*(t39*t22*t28 + t42*t43 - 2.0*t7*t44*t22)*t45;
+  y[3] = -2.0*(t39*t20*t23 + t42*t43 - 2.0*t7*t44*t20)*t45;
   y[4] = -t51;
   y[5] = t52;
   y[6] = t54;
   y[7] = t55;
-  y[8] = t54*(p_Ck + p_Ckn*t58);
-  y[9] = (p_Ca + p_Can*t58)*t55 - t59*p_Cg;
+  y[8] = t54*t57*(p_Ckn*t58 + p_Ck);
+  y[9] = -t57*(t59*p_Cg - (p_Ca + p_Can*t58)*t55);
   y[10] = t58;
-  y[11] = t56;
+  y[11] = -t56;
   y[12] = t9;
   y[13] = -t59;
   y[14] = u_wy;
-  y[15] = q_x - 4.0*t2*t45;
-  y[16] = t49 + q_y;
+  y[15] = t49 + q_x;
+  y[16] = t47 + q_y;
   y[17] = t61;
   y[18] = t62;
   y[19] = t64;

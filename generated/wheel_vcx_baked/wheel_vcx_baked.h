@@ -121,14 +121,14 @@ int wheel_vcx_baked_mass_matrix(double t, const double* q, const double* u, cons
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
  *   forcing: 6 x 1
- *   270 operations after CSE. */
+ *   263 operations after CSE. */
 int wheel_vcx_baked_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing);
 
 /* Mass matrix and forcing together, sharing their subexpressions.
  *   mass_matrix: 6 x 6, may be NULL
  *   forcing: 6 x 1, may be NULL
- *   270 operations after CSE. */
+ *   263 operations after CSE. */
 int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing);
 
@@ -170,7 +170,7 @@ int wheel_vcx_baked_relaxation_jac_inputs(double t, const double* q, const doubl
 
 /* df/d(q, u, z).
  *   jac: 6 x 13
- *   2168 operations after CSE. */
+ *   2218 operations after CSE. */
 int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -188,7 +188,7 @@ int wheel_vcx_baked_mass_matrix_times_jac_q(double t, const double* q, const dou
 
 /* Named outputs (see the outputs table).
  *   y: 21 x 1
- *   239 operations after CSE. */
+ *   241 operations after CSE. */
 int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* y);
 
@@ -197,7 +197,7 @@ int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const do
  *   forcing: 6 x 1, may be NULL
  *   qdot: 7 x 1, may be NULL
  *   zdot: 0 x 1, may be NULL
- *   274 operations after CSE. */
+ *   267 operations after CSE. */
 int wheel_vcx_baked_step_terms(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing, double* qdot, double* zdot);
 
@@ -207,7 +207,7 @@ int wheel_vcx_baked_step_terms(double t, const double* q, const double* u, const
  *   forcing_jac: 6 x 13, may be NULL
  *   relaxation_jac: 0 x 13, may be NULL
  *   mass_matrix_times_jac_q: 6 x 7, may be NULL
- *   2181 operations after CSE. */
+ *   2231 operations after CSE. */
 int wheel_vcx_baked_step_jacobians(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q);
 

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Mass matrix and forcing together, sharing their subexpressions.
- * Operations: 270 (79 add, 178 mul, 3 div, 5 neg, 4 call,
- * 1 branch); 67 temporaries. */
+ * Operations: 263 (79 add, 174 mul, 3 div, 2 neg, 4 call,
+ * 1 branch); 68 temporaries. */
 int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing) {
   (void)t;
@@ -23,73 +23,74 @@ int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const d
   const double u_wx = u[3];
   const double u_wy = u[4];
   const double u_wz = u[5];
-  const double t0 = q_qx*q_qy;
-  const double t1 = q_qz*q_qw;
-  const double t2 = t1 - t0;
-  const double t3 = t2*t2;
-  const double t4 = -2.0*q_qz*q_qz;
-  const double t5 = 1.0 - 2.0*q_qx*q_qx;
+  const double t0 = -2.0*q_qz*q_qz;
+  const double t1 = 1.0 - 2.0*q_qx*q_qx;
+  const double t2 = t0 + t1;
+  const double t3 = 224.84520000000003*t2;
+  const double t4 = q_qz*q_qx;
+  const double t5 = q_qw*q_qy;
   const double t6 = t4 + t5;
-  const double t7 = 4.0*t3 + t6*t6;
-  const double t8 = sqrt(t7);
-  const double t9 = 1.0/t8;
-  const double t10 = 224.84520000000003*t6;
-  const double t11 = q_qw*q_qy;
-  const double t12 = q_qz*q_qx;
-  const double t13 = t12 - t11;
-  const double t14 = 2.0*u_wx;
-  const double t15 = q_qz*q_qy;
-  const double t16 = q_qw*q_qx;
-  const double t17 = t15 + t16;
-  const double t18 = -2.0*q_qy*q_qy;
-  const double t19 = t18 + t5;
-  const double t20 = t13*t14 + 2.0*u_wy*t17 + t19*u_wz;
-  const double t21 = t9*t17;
-  const double t22 = t6*t21;
-  const double t23 = t1 + t0;
-  const double t24 = t15 - t16;
-  const double t25 = 2.0*u_wz;
-  const double t26 = t23*t14 + u_wy*t6 + t24*t25;
-  const double t27 = t9*t7;
-  const double t28 = -0.3*t27;
-  const double t29 = u_vx + t26*t28 - 0.6*t20*t22;
-  const double t30 = t2*t21;
-  const double t31 = t12 + t11;
-  const double t32 = 1.0 + t4 + t18;
-  const double t33 = -2.0*t2;
-  const double t34 = t31*t25 + t32*u_wx + u_wy*t33;
-  const double t35 = 0.3*t27;
-  const double t36 = u_vy + t34*t35 - 1.2*t20*t30;
-  const double t37 = 2.0*t2;
-  const double t38 = t17/(t8*t8*t8);
-  const double t39 = 1.2*t2;
-  const double t40 = t38*t39;
-  const double t41 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t42 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t7 = 2.0*u_wz;
+  const double t8 = -2.0*q_qy*q_qy;
+  const double t9 = 1.0 + t0 + t8;
+  const double t10 = q_qx*q_qy;
+  const double t11 = q_qz*q_qw;
+  const double t12 = t11 - t10;
+  const double t13 = -2.0*t12;
+  const double t14 = t6*t7 + t9*u_wx + u_wy*t13;
+  const double t15 = t12*t12;
+  const double t16 = 4.0*t15 + t2*t2;
+  const double t17 = sqrt(t16);
+  const double t18 = 1.0/t17;
+  const double t19 = 0.3*t18;
+  const double t20 = t16*t19;
+  const double t21 = t4 - t5;
+  const double t22 = 2.0*u_wx;
+  const double t23 = q_qz*q_qy;
+  const double t24 = q_qw*q_qx;
+  const double t25 = t23 + t24;
+  const double t26 = t8 + t1;
+  const double t27 = t21*t22 + 2.0*u_wy*t25 + t26*u_wz;
+  const double t28 = t18*t25;
+  const double t29 = t12*t28;
+  const double t30 = t14*t20 + u_vy - 1.2*t27*t29;
+  const double t31 = 2.0*t12;
+  const double t32 = t11 + t10;
+  const double t33 = t23 - t24;
+  const double t34 = t32*t22 + u_wy*t2 + t33*t7;
+  const double t35 = -0.3*t18;
+  const double t36 = t16*t35;
+  const double t37 = t2*t28;
+  const double t38 = t34*t36 + u_vx - 0.6*t27*t37;
+  const double t39 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t40 = t25/(t17*t17*t17);
+  const double t41 = 1.2*t12;
+  const double t42 = t40*t41;
   const double t43 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
   const double t44 = -1.2*q_qx;
-  const double t45 = t6*q_qx + t2*q_qy;
-  const double t46 = t6*t38;
-  const double t47 = 0.3*t6;
-  const double t48 = t9*t47;
+  const double t45 = t2*q_qx + t12*q_qy;
+  const double t46 = t2*t40;
+  const double t47 = t2*t19;
+  const double t48 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
   const double t49 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t50 = t2*q_qw - t6*q_qz;
-  const double t51 = t2*t9;
-  const double t52 = -0.3*t51;
-  const double t53 = -0.3*t21;
-  const double t54 = t3*t38;
-  const double t55 = 1.0/(0.01 + fabs(t9*((t43*(t21*t44 + 1.2*t45*t46 + q_qw*t48) - (q_qz*t40 - 0.3*t9*q_qx)*t6*t41 - t6*(0.3*t9*q_qz + q_qx*t40)*t42 - t49*(q_qy*t48 - 1.2*t50*t46 - 1.2*q_qz*t21))*t33 + t6*u_vx + 2.0*t6*(t49*(t50*t40 + q_qy*t52 + q_qw*t53) + (t44*t54 + 0.3*q_qx*t21 + q_qz*t52)*t42 + t43*(t45*t40 + q_qy*t53 + 0.3*q_qw*t51) - (1.2*q_qz*t54 + q_qx*t52 + q_qz*t53)*t41) + u_vy*t37)));
-  const double t56 = (t6*t29 + t36*t37)*t55;
-  const double t57 = atan(-t9*(t6*t36 + t29*t33)*t55);
-  const double t58 = t9*(t9*t10*t56 + 449.69040000000007*t57*t2);
-  const double t59 = -t9*(t57*t10 - 449.69040000000007*t51*t56);
-  const double t60 = 0.6*t22;
-  const double t61 = q_z + t28;
-  const double t62 = -t61;
-  const double t63 = fmax(-4000.0*(t34*t60 + t26*t21*t39 + u_vz) - 120000.0*t61, 0.0)*(t62 > 0.0 ? 1.0 : 0.0);
-  const double t64 = 2.0*t58;
-  const double t65 = t35 + 1.2*t9*t17*t17;
-  const double t66 = 2.0*t59;
+  const double t50 = t12*q_qw;
+  const double t51 = t50 - t2*q_qz;
+  const double t52 = t12*t35;
+  const double t53 = -0.3*t28;
+  const double t54 = t15*t40;
+  const double t55 = t18/(fabs(t18*((t43*(t28*t44 + 1.2*t45*t46 + q_qw*t47) - t2*t39*(q_qz*t19 + q_qx*t42) - (q_qz*t42 + q_qx*t35)*t2*t48 - t49*(q_qy*t47 - 1.2*t51*t46 - 1.2*q_qz*t28))*t13 + t2*u_vx + 2.0*t2*(t49*(t51*t42 + q_qy*t52 + q_qw*t53) + (t44*t54 + 0.3*q_qx*t28 + q_qz*t52)*t39 + t43*(t45*t42 + q_qy*t53 + t50*t19) - (1.2*q_qz*t54 + q_qx*t52 + q_qz*t53)*t48) + u_vy*t31)) + 0.01);
+  const double t56 = (t30*t31 + t38*t2)*t55;
+  const double t57 = atan(-(t30*t2 + t38*t13)*t55);
+  const double t58 = t20 - q_z;
+  const double t59 = (t58 > 0.0 ? 1.0 : 0.0);
+  const double t60 = t18*t59;
+  const double t61 = (t3*t56 + 449.69040000000007*t57*t12)*t60;
+  const double t62 = (t57*t3 - 449.69040000000007*t12*t56)*t60;
+  const double t63 = 0.6*t37;
+  const double t64 = t59*fmax(120000.0*t58 - 4000.0*(t14*t63 + t34*t28*t41 + u_vz), 0.0);
+  const double t65 = 0.3*t2;
+  const double t66 = t28*t64;
+  const double t67 = t20 + 1.2*t18*t25*t25;
 
   if (mass_matrix) {
   mass_matrix[0] = 2.0;
@@ -133,12 +134,12 @@ int wheel_vcx_baked_dynamics(double t, const double* q, const double* u, const d
     if (!isfinite(mass_matrix[i])) return 1;
   }
   if (forcing) {
-  forcing[0] = -t58;
-  forcing[1] = -t59;
-  forcing[2] = t63 - 19.62;
-  forcing[3] = (t13*t60 + t23*t35)*t64 + 0.059699999999999996*u_wy*u_wz + 2.0*(t32*t47 + t23*t39)*t21*t63 + (2.4*t13*t30 + t32*t28)*t59;
-  forcing[4] = t58*t6*t65 + t2*t65*t66;
-  forcing[5] = (t31*t28 + 0.6*t19*t30)*t66 + 0.3*(t19*t22 + t24*t27)*t64 + 4.0*(0.6*t24*t2 + t31*t47)*t21*t63 - 0.059699999999999996*u_wy*u_wx;
+  forcing[0] = -t61;
+  forcing[1] = t62;
+  forcing[2] = t64 - 19.62;
+  forcing[3] = 2.0*(t9*t65 + t32*t41)*t66 + 2.0*(t21*t63 + t32*t20)*t61 + 0.059699999999999996*u_wy*u_wz + t62*(t9*t20 - 2.4*t21*t29);
+  forcing[4] = t2*t67*t61 - t62*t67*t31;
+  forcing[5] = 0.6*(t26*t37 + t18*t33*t16)*t61 + 4.0*(0.6*t33*t12 + t6*t65)*t66 - 2.0*t62*(0.6*t26*t29 + t6*t36) - 0.059699999999999996*u_wy*u_wx;
 
   for (int i = 0; i < 6; ++i)
     if (!isfinite(forcing[i])) return 1;

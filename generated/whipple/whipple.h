@@ -125,20 +125,20 @@ enum {
 
 /* Mass matrix M(q) of M u' = f.
  *   mass_matrix: 6 x 6
- *   519 operations after CSE. */
+ *   512 operations after CSE. */
 int whipple_mass_matrix(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix);
 
 /* Forcing f(t, q, u, z, inputs) of M u' = f.
  *   forcing: 6 x 1
- *   762 operations after CSE. */
+ *   753 operations after CSE. */
 int whipple_forcing(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* forcing);
 
 /* Mass matrix and forcing together, sharing their subexpressions.
  *   mass_matrix: 6 x 6, may be NULL
  *   forcing: 6 x 1, may be NULL
- *   1114 operations after CSE. */
+ *   1100 operations after CSE. */
 int whipple_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing);
 
@@ -156,13 +156,13 @@ int whipple_outputs(double t, const double* q, const double* u, const double* z,
 
 /* Velocity constraint matrix A(q) of A u = 0 (columns: all speeds).
  *   A: 3 x 6
- *   114 operations after CSE. */
+ *   110 operations after CSE. */
 int whipple_velocity_constraint(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* A);
 
 /* c(q, u) of A u' + c = 0, the constraint's acceleration terms.
  *   bias: 3 x 1
- *   247 operations after CSE. */
+ *   244 operations after CSE. */
 int whipple_velocity_constraint_bias(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* bias);
 
@@ -170,7 +170,7 @@ int whipple_velocity_constraint_bias(double t, const double* q, const double* u,
  *   mass_matrix: 6 x 6, may be NULL
  *   forcing: 6 x 1, may be NULL
  *   bias: 3 x 1, may be NULL
- *   1232 operations after CSE. */
+ *   1213 operations after CSE. */
 int whipple_constrained_dynamics(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* mass_matrix, double* forcing, double* bias);
 
@@ -182,7 +182,7 @@ int whipple_holonomic(double t, const double* q, const double* u, const double* 
 
 /* dh/dq, row vector over the coordinates.
  *   jac: 1 x 8
- *   71 operations after CSE. */
+ *   69 operations after CSE. */
 int whipple_holonomic_jac_q(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac);
 
@@ -191,7 +191,7 @@ int whipple_holonomic_jac_q(double t, const double* q, const double* u, const do
  *   C1: 2 x 2, may be NULL
  *   K0: 2 x 2, may be NULL
  *   K2: 2 x 2, may be NULL
- *   330 operations after CSE. */
+ *   329 operations after CSE. */
 int whipple_benchmark_matrices(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* M, double* C1, double* K0, double* K2);
 

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* M, C1, K0, K2 of Meijaard et al. (2007) eq. (2.1) for q = (roll, steer), functions of p only.
- * Operations: 330 (139 add, 181 mul, 4 div, 4 neg, 2 call,
- * 0 branch); 98 temporaries. */
+ * Operations: 329 (139 add, 179 mul, 4 div, 5 neg, 2 call,
+ * 0 branch); 96 temporaries. */
 int whipple_benchmark_matrices(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* M, double* C1, double* K0, double* K2) {
   (void)t;
@@ -56,108 +56,106 @@ int whipple_benchmark_matrices(double t, const double* q, const double* u, const
   const double t17 = t14*t2 - t0*t12;
   const double t18 = t17*t2;
   const double t19 = t0*t15 + t16 + t18;
-  const double t20 = p_c*t2;
-  const double t21 = t20 - p_rF*t0;
-  const double t22 = t21*t2;
-  const double t23 = t22 + t10 - p_w - p_c;
-  const double t24 = t2*t15;
-  const double t25 = t0*t17 + t11;
-  const double t26 = t25 - t24;
-  const double t27 = -t6*t2;
-  const double t28 = t0*t7 + t27;
-  const double t29 = t4 + p_IHxx*t0;
-  const double t30 = t0*t29;
-  const double t31 = t1 + p_IHzz*t2;
-  const double t32 = t31*t2;
-  const double t33 = t30 + t32;
-  const double t34 = t0*t31 - t29*t2;
-  const double t35 = t33*t2 + t0*t34;
-  const double t36 = t0*t0;
-  const double t37 = t2*t2;
-  const double t38 = p_IRxx + p_IFxx*t36 + p_IFxx*t37;
-  const double t39 = t23*t23*p_mF + p_mH*t26*t26 + p_xB*p_xB*p_mB + p_IBzz + t35*t2 + t38 - t0*t28;
-  const double t40 = t0*t21;
-  const double t41 = p_rF*t36 + t40;
-  const double t42 = p_rF*t37 + t16;
-  const double t43 = t41 + t42;
-  const double t44 = t11*t0;
-  const double t45 = t37*t9;
-  const double t46 = t45 - t44;
-  const double t47 = t46 - t8;
-  const double t48 = -t11*t2 - t0*t13;
-  const double t49 = t20 + t48;
-  const double t50 = t0*t47 + t49*t2;
-  const double t51 = p_rF*t50;
-  const double t52 = p_rF*t23;
-  const double t53 = t50*t52;
-  const double t54 = 1.0/t53;
-  const double t55 = t51*t54;
-  const double t56 = t43*t55;
-  const double t57 = p_zB*p_mB;
-  const double t58 = t13 - t40;
-  const double t59 = p_mF*t23;
-  const double t60 = p_mH*t19;
-  const double t61 = p_xB*t57 + t58*t59 + t26*t60 - p_IBxz - t28*t2 - t0*t35;
-  const double t62 = t39*t56 + t61;
-  const double t63 = t0*t33;
-  const double t64 = p_mF*t21;
-  const double t65 = p_mH*t15;
-  const double t66 = t35 + t23*t64 + p_IFxx*t2 - t26*t65;
-  const double t67 = t2*t55;
-  const double t68 = p_c*t67;
-  const double t69 = t19*t65 + t0*p_IFxx + t27 + t63 - t58*t64;
-  const double t70 = t66 - t39*t68;
-  const double t71 = t37 + t36;
-  const double t72 = p_mF*t58;
-  const double t73 = p_IFyy/p_rF;
-  const double t74 = p_IRyy/p_rR + t36*t73 + t37*t73;
-  const double t75 = p_rR*p_mR - t57;
-  const double t76 = t71*t72 + t74 + t75 - t71*t60;
-  const double t77 = p_mH*t26;
-  const double t78 = p_mB*p_xB;
-  const double t79 = t71*t77 + t78 - t71*t59;
-  const double t80 = t79*t56 + t74;
-  const double t81 = t0*t73;
-  const double t82 = t71*t64 + t71*t65 - t81;
-  const double t83 = t2*t73;
-  const double t84 = t51*t51/(t53*t53);
-  const double t85 = t39*t84;
-  const double t86 = t81 + t79*t68;
-  const double t87 = p_c*t37;
-  const double t88 = t0*p_mF;
-  const double t89 = t0*p_mH;
-  const double t90 = (t17 + t44 - t45)*t89 - p_mH*(t15 + t48)*t2 - t46*t88 - p_mF*(t21 + t48)*t2;
-  const double t91 = t52*t54*(t78 + t90);
-  const double t92 = t0*t91;
-  const double t93 = t2*t91;
-  const double t94 = t59 + t90 - t47*t92 - t77 - t49*t93;
-  const double t95 = t0*t8;
-  const double t96 = t41*t93 + t26*t89 + t89*t24 + t22*t88 - t23*t88 - (t11 + t95)*t92 - t11*t88 - t25*t89;
-  const double t97 = t79*t84;
+  const double t20 = p_zB*p_mB;
+  const double t21 = -t6*t2;
+  const double t22 = t0*t7 + t21;
+  const double t23 = p_c*t2;
+  const double t24 = t23 - p_rF*t0;
+  const double t25 = t0*t24;
+  const double t26 = t13 - t25;
+  const double t27 = t24*t2;
+  const double t28 = t27 + t10 - p_w - p_c;
+  const double t29 = p_mF*t28;
+  const double t30 = t4 + p_IHxx*t0;
+  const double t31 = t0*t30;
+  const double t32 = t1 + p_IHzz*t2;
+  const double t33 = t32*t2;
+  const double t34 = t31 + t33;
+  const double t35 = t0*t32 - t30*t2;
+  const double t36 = t34*t2 + t0*t35;
+  const double t37 = t2*t15;
+  const double t38 = t11 + t0*t17;
+  const double t39 = t38 - t37;
+  const double t40 = p_mH*t19;
+  const double t41 = p_xB*t20 + t26*t29 + t39*t40 - p_IBxz - t22*t2 - t0*t36;
+  const double t42 = t2*t2;
+  const double t43 = p_rF*t42 + t16;
+  const double t44 = t0*t0;
+  const double t45 = p_rF*t44 + t25;
+  const double t46 = t43 + t45;
+  const double t47 = t11*t0;
+  const double t48 = t42*t9;
+  const double t49 = t48 - t47;
+  const double t50 = t49 - t8;
+  const double t51 = -t11*t2 - t0*t13;
+  const double t52 = t23 + t51;
+  const double t53 = t0*t50 + t52*t2;
+  const double t54 = p_rF*t53;
+  const double t55 = t28*t54;
+  const double t56 = p_rF/t55;
+  const double t57 = t53*t56;
+  const double t58 = t46*t57;
+  const double t59 = p_IRxx + p_IFxx*t44 + p_IFxx*t42;
+  const double t60 = t28*t28*p_mF + p_mH*t39*t39 + p_xB*p_xB*p_mB + p_IBzz + t36*t2 + t59 - t0*t22;
+  const double t61 = t41 + t60*t58;
+  const double t62 = t0*t34;
+  const double t63 = t24*p_mF;
+  const double t64 = p_mH*t15;
+  const double t65 = t36 + t28*t63 + p_IFxx*t2 - t39*t64;
+  const double t66 = t2*t57;
+  const double t67 = p_c*t66;
+  const double t68 = t19*t64 + t0*p_IFxx + t21 + t62 - t26*t63;
+  const double t69 = t65 - t60*t67;
+  const double t70 = t42 + t44;
+  const double t71 = p_mF*t26;
+  const double t72 = p_IFyy/p_rF;
+  const double t73 = p_IRyy/p_rR + t44*t72 + t42*t72;
+  const double t74 = p_rR*p_mR - t20;
+  const double t75 = t70*t71 + t73 + t74 - t70*t40;
+  const double t76 = p_mH*t39;
+  const double t77 = p_mB*p_xB;
+  const double t78 = t70*t76 + t77 - t70*t29;
+  const double t79 = t78*t58 + t73;
+  const double t80 = -t2*t72;
+  const double t81 = t0*t72;
+  const double t82 = t70*t63 + t70*t64 - t81;
+  const double t83 = t54*t54/(t55*t55);
+  const double t84 = t46*t83;
+  const double t85 = t81 + t78*t67;
+  const double t86 = t83*p_c*t42;
+  const double t87 = t0*p_mF;
+  const double t88 = t0*p_mH;
+  const double t89 = (t17 + t47 - t48)*t88 - p_mH*(t15 + t51)*t2 - t49*t87 - p_mF*(t24 + t51)*t2;
+  const double t90 = t56*t28*(t77 + t89);
+  const double t91 = t2*t90;
+  const double t92 = t0*t90;
+  const double t93 = t29 + t89 - t76 - t52*t91 - t50*t92;
+  const double t94 = t0*t8;
+  const double t95 = t38*t88 + (t11 + t94)*t92 + t11*t87 + t28*t87 - t45*t91 - t27*t87 - t88*t37 - t39*t88;
 
   if (M) {
-  M[0] = p_zB*p_zB*p_mB + p_mH*t19*t19 + p_rR*p_rR*p_mR + t62*t56 + p_mF*t58*t58 + p_IBxx + t61*t56 + t38 - (t0*t6 + t7*t2)*t2 - t0*(t34*t2 - t63);
-  M[1] = t62*t68 + t69 - t66*t56;
-  M[2] = t61*t68 + t69 - t70*t56;
-  M[3] = t30 + p_mH*t15*t15 + t21*t21*p_mF + t32 + p_IFxx - t66*t68 - t70*t68;
+  M[0] = p_zB*p_zB*p_mB + p_mH*t19*t19 + p_rR*p_rR*p_mR + t41*t58 + p_mF*t26*t26 + p_IBxx + t61*t58 + t59 - (t0*t6 + t7*t2)*t2 - t0*(t35*t2 - t62);
+  M[1] = t61*t67 + t68 - t65*t58;
+  M[2] = t41*t67 + t68 - t69*t58;
+  M[3] = t31 + p_mH*t15*t15 + t24*t24*p_mF + t33 + p_IFxx - t65*t67 - t69*t67;
 
   for (int i = 0; i < 4; ++i)
     if (!isfinite(M[i])) return 1;
   }
   if (C1) {
-  C1[0] = (t80 - t76)*t56;
-  C1[1] = t80*t68 + t82*t56 - t83;
-  C1[2] = t83 + t61*t67 + t2*t43*t85 + t86*t56 - t76*t68;
-  C1[3] = t87*t85 + t86*t68 + t82*t68 - t66*t67;
+  C1[0] = (t79 - t75)*t58;
+  C1[1] = t79*t67 + t80 + t82*t58;
+  C1[2] = t2*t60*t84 + t85*t58 + t41*t66 - t75*t67 - t80;
+  C1[3] = t82*t67 + t60*t86 + t85*t67 - t65*t66;
 
   for (int i = 0; i < 4; ++i)
     if (!isfinite(C1[i])) return 1;
   }
   if (K0) {
-  K0[0] = t60 - t72 - t94*t56 - t75;
-  K0[1] = t65 + t64 - t94*t68;
-  K0[2] = t13*t88 + t96*t56 + t19*t89 + (t22 + t95)*t93 + t37*t64 + (t13 - t18)*t89 + t37*t65 - t58*t88 - t42*t92;
-  K0[3] = t15*t89 + t21*t88 + t96*t68;
+  K0[0] = t40 - t93*t58 - t71 - t74;
+  K0[1] = t63 + t64 - t93*t67;
+  K0[2] = t13*t87 + t19*t88 + (t27 + t94)*t91 + t42*t63 + (t13 - t18)*t88 + t42*t64 - t26*t87 - t43*t92 - t95*t58;
+  K0[3] = t24*t87 + t15*t88 - t95*t67;
 
   for (int i = 0; i < 4; ++i)
     if (!isfinite(K0[i])) return 1;
@@ -165,8 +163,8 @@ int whipple_benchmark_matrices(double t, const double* q, const double* u, const
   if (K2) {
   K2[0] = 0.0;
   K2[1] = 0.0;
-  K2[2] = -(t51*t54*t76 - t43*t97)*t2;
-  K2[3] = t87*t97 + t82*t67;
+  K2[2] = -(t75*t57 - t78*t84)*t2;
+  K2[3] = t78*t86 + t82*t66;
 
   for (int i = 0; i < 4; ++i)
     if (!isfinite(K2[i])) return 1;

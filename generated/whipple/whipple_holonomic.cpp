@@ -25,15 +25,15 @@ int whipple_holonomic(double t, const double* q, const double* u, const double* 
   const double t2 = cos(p_lambda);
   const double t3 = t1*p_c + p_rF*t2;
   const double t4 = sin(q_pitch);
-  const double t5 = cos(q_pitch);
-  const double t6 = (t4*t2 + t1*t5)*t0;
-  const double t7 = sin(q_steer);
+  const double t5 = cos(q_steer);
+  const double t6 = cos(q_pitch);
+  const double t7 = t0*(t4*t2 + t1*t6);
   const double t8 = sin(q_roll);
-  const double t9 = cos(q_steer);
-  const double t10 = t6*t7 + t8*t9;
+  const double t9 = sin(q_steer);
+  const double t10 = t9*t7 + t8*t5;
 
 
-  h[0] = p_rF*sqrt(1.0 - t10*t10) + (p_rR - t3*t2)*t5*t0 + (p_c*t2 - p_rF*t1)*(t6*t9 - t8*t7) - p_rR*t0 - (p_c + p_w - t1*t3)*t4*t0;
+  h[0] = (p_rR - t3*t2)*t6*t0 + p_rF*sqrt(1.0 - t10*t10) - p_rR*t0 - (p_c + p_w - t1*t3)*t4*t0 - (p_c*t2 - p_rF*t1)*(t8*t9 - t5*t7);
 
   for (int i = 0; i < 1; ++i)
     if (!isfinite(h[i])) return 1;

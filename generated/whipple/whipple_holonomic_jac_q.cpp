@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* dh/dq, row vector over the coordinates.
- * Operations: 71 (20 add, 40 mul, 1 div, 1 neg, 9 call,
- * 0 branch); 19 temporaries. */
+ * Operations: 69 (20 add, 38 mul, 1 div, 1 neg, 9 call,
+ * 0 branch); 20 temporaries. */
 int whipple_holonomic_jac_q(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* jac) {
   (void)t;
@@ -20,34 +20,35 @@ int whipple_holonomic_jac_q(double t, const double* q, const double* u, const do
   const double p_lambda = p[2];
   const double p_rR = p[4];
   const double p_rF = p[22];
-  const double t0 = cos(p_lambda);
-  const double t1 = sin(p_lambda);
-  const double t2 = p_c*t0 - p_rF*t1;
-  const double t3 = cos(q_roll);
-  const double t4 = sin(q_steer);
+  const double t0 = sin(q_roll);
+  const double t1 = cos(p_lambda);
+  const double t2 = sin(p_lambda);
+  const double t3 = p_c*t1 - p_rF*t2;
+  const double t4 = cos(q_steer);
   const double t5 = sin(q_pitch);
   const double t6 = cos(q_pitch);
-  const double t7 = t5*t0 + t1*t6;
-  const double t8 = sin(q_roll);
-  const double t9 = t7*t8;
-  const double t10 = cos(q_steer);
-  const double t11 = t7*t3;
-  const double t12 = t11*t4 + t8*t10;
-  const double t13 = p_rF/sqrt(1.0 - t12*t12);
-  const double t14 = t12*t13;
-  const double t15 = t1*p_c + p_rF*t0;
-  const double t16 = p_rR - t15*t0;
-  const double t17 = p_c + p_w - t1*t15;
-  const double t18 = t3*(t1*t5 - t6*t0);
+  const double t7 = t5*t1 + t2*t6;
+  const double t8 = t0*t7;
+  const double t9 = cos(q_roll);
+  const double t10 = sin(q_steer);
+  const double t11 = t9*t10;
+  const double t12 = t2*p_c + p_rF*t1;
+  const double t13 = p_rR - t12*t1;
+  const double t14 = t9*t4;
+  const double t15 = t7*t11 + t0*t4;
+  const double t16 = p_rF/sqrt(1.0 - t15*t15);
+  const double t17 = t15*t16;
+  const double t18 = p_c + p_w - t2*t12;
+  const double t19 = t2*t5 - t6*t1;
 
 
   jac[0] = 0.0;
   jac[1] = 0.0;
   jac[2] = 0.0;
-  jac[3] = p_rR*t8 + t17*t5*t8 - t2*(t3*t4 + t9*t10) - (t3*t10 - t9*t4)*t14 - t16*t6*t8;
-  jac[4] = t4*t18*t14 - t17*t6*t3 - t5*t16*t3 - t2*t10*t18;
+  jac[3] = p_rR*t0 + t18*t5*t0 - t3*(t4*t8 + t11) - t13*t6*t0 - (t14 - t10*t8)*t17;
+  jac[4] = t11*t19*t17 - t18*t6*t9 - t5*t13*t9 - t3*t14*t19;
   jac[5] = 0.0;
-  jac[6] = -(t2 + (t11*t10 - t8*t4)*t13)*t12;
+  jac[6] = -(t3 - (t0*t10 - t7*t14)*t16)*t15;
   jac[7] = 0.0;
 
   for (int i = 0; i < 8; ++i)

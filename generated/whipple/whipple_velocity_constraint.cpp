@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Velocity constraint matrix A(q) of A u = 0 (columns: all speeds).
- * Operations: 114 (36 add, 60 mul, 1 div, 8 neg, 9 call,
- * 0 branch); 33 temporaries. */
+ * Operations: 110 (34 add, 60 mul, 1 div, 6 neg, 9 call,
+ * 0 branch); 34 temporaries. */
 int whipple_velocity_constraint(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, double* A) {
   (void)t;
@@ -21,56 +21,57 @@ int whipple_velocity_constraint(double t, const double* q, const double* u, cons
   const double p_rR = p[4];
   const double p_rF = p[22];
   const double t0 = sin(p_lambda);
-  const double t1 = cos(p_lambda);
-  const double t2 = t0*p_c + p_rF*t1;
-  const double t3 = p_w + p_c - t0*t2;
-  const double t4 = sin(q_pitch);
-  const double t5 = t3*t4;
-  const double t6 = cos(q_pitch);
-  const double t7 = t0*t4 - t6*t1;
-  const double t8 = cos(q_roll);
-  const double t9 = t8*t7;
-  const double t10 = t4*t1 + t0*t6;
-  const double t11 = t10*t8;
-  const double t12 = sin(q_steer);
-  const double t13 = sin(q_roll);
-  const double t14 = cos(q_steer);
-  const double t15 = t11*t12 + t13*t14;
-  const double t16 = p_rF/sqrt(1.0 - t15*t15);
-  const double t17 = t9*t16;
-  const double t18 = t7*t17;
-  const double t19 = t2*t1;
-  const double t20 = p_rR - t19;
-  const double t21 = t20*t6;
-  const double t22 = p_c*t1 - p_rF*t0;
-  const double t23 = (t11*t14 - t13*t12)*t16;
+  const double t1 = sin(q_pitch);
+  const double t2 = cos(q_pitch);
+  const double t3 = cos(p_lambda);
+  const double t4 = t0*t1 - t2*t3;
+  const double t5 = sin(q_steer);
+  const double t6 = t1*t3 + t0*t2;
+  const double t7 = cos(q_roll);
+  const double t8 = t6*t7;
+  const double t9 = sin(q_roll);
+  const double t10 = cos(q_steer);
+  const double t11 = t5*t8 + t9*t10;
+  const double t12 = p_rF/sqrt(1.0 - t11*t11);
+  const double t13 = t7*t4;
+  const double t14 = t12*t13;
+  const double t15 = t4*t14;
+  const double t16 = t0*p_c + p_rF*t3;
+  const double t17 = p_w + p_c - t0*t16;
+  const double t18 = t16*t3;
+  const double t19 = p_rR - t18;
+  const double t20 = t17*t1 + p_rR - t19*t2;
+  const double t21 = (t9*t5 - t10*t8)*t12;
+  const double t22 = p_c*t3 - p_rF*t0;
+  const double t23 = -t21;
   const double t24 = t22 + t23;
-  const double t25 = -t7*p_rR;
-  const double t26 = t8*(t3*t6 + t4*t20);
-  const double t27 = t3 + t4*p_rR;
-  const double t28 = t27*t13;
-  const double t29 = t6*p_rR + t19 - p_rR;
-  const double t30 = -t29*t13;
-  const double t31 = t28*t0 + t30*t1;
-  const double t32 = t0*t27 - t29*t1 - t17;
+  const double t25 = p_rR*t4;
+  const double t26 = t7*(t17*t2 + t1*t19);
+  const double t27 = t2*p_rR + t18 - p_rR;
+  const double t28 = t3*t9;
+  const double t29 = t17 + t1*p_rR;
+  const double t30 = t0*t9;
+  const double t31 = t27*t28 - t29*t30;
+  const double t32 = -t14;
+  const double t33 = t32 + t0*t29 - t27*t3;
 
 
-  A[0] = -(t18 + t21 - t5 - p_rR)*t12;
-  A[1] = (t5 + p_rR - t21)*t14 - t10*t22 - t10*t23 - t14*t18;
-  A[2] = t24*t12*t7;
-  A[3] = -t14*t25;
-  A[4] = t12*t25;
-  A[5] = -t10*p_rR;
+  A[0] = (t20 - t15)*t5;
+  A[1] = t6*t21 + t20*t10 - t10*t15 - t6*t22;
+  A[2] = t24*t5*t4;
+  A[3] = t10*t25;
+  A[4] = -t5*t25;
+  A[5] = -t6*p_rR;
   A[6] = 0.0;
   A[7] = -t24;
   A[8] = 0.0;
-  A[9] = t26*t12 + t31*t14 - t15*t17;
-  A[10] = t26*t14 + t22*t9 - t31*t12;
-  A[11] = t15*t23 + t0*t30 + t22*t15 - t28*t1;
-  A[12] = t32*t14;
-  A[13] = -t32*t12;
-  A[14] = t22*t14 + t14*t23 - t0*t29 - t27*t1;
-  A[15] = -t17;
+  A[9] = t5*t26 - t31*t10 - t11*t14;
+  A[10] = t31*t5 + t22*t13 + t10*t26;
+  A[11] = t22*t11 - t29*t28 - t27*t30 - t11*t21;
+  A[12] = t33*t10;
+  A[13] = -t33*t5;
+  A[14] = t22*t10 - t10*t21 - t29*t3 - t0*t27;
+  A[15] = t32;
   A[16] = 0.0;
   A[17] = t23;
 

@@ -620,9 +620,57 @@ int ExprGraph::factor_sums() {
   return rewritten;
 }
 
+void ExprGraph::rebuild() {
+  // Re-creates every node reachable from the outputs through the simplifying
+  // constructors, children first: after in-place rewrites a sum may have cancelled to 0
+  // inside a product, or two nodes may have become one.
+  std::vector<Node> old = std::move(nodes_);
+  nodes_.clear();
+  interned_.clear();
+  std::vector<int> map(old.size(), -1);
+  auto remake = [&](const Node& n, std::vector<int> args) {
+    switch (n.op) {
+      case Op::kSymbol: return symbol(n.payload);
+      case Op::kNumber: return number(n.value);
+      case Op::kAdd: return make_add(std::move(args));
+      case Op::kMul: return make_mul(std::move(args));
+      case Op::kPowInt: return make_pow_int(args[0], n.payload);
+      case Op::kFunc: return make_function(static_cast<Function>(n.payload), std::move(args));
+      default: {
+        Node m = n;
+        m.args = std::move(args);
+        return make(m);
+      }
+    }
+  };
+  for (int& root : outputs_) {
+    std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+    while (!stack.empty()) {
+      const int id = stack.back().first;
+      if (map[id] >= 0) {
+        stack.pop_back();
+        continue;
+      }
+      const std::size_t next = stack.back().second;
+      if (next < old[id].args.size()) {
+        ++stack.back().second;
+        const int child = old[id].args[next];
+        if (map[child] < 0) stack.push_back({child, 0});
+        continue;
+      }
+      std::vector<int> args;
+      for (int a : old[id].args) args.push_back(map[a]);
+      map[id] = remake(old[id], std::move(args));
+      stack.pop_back();
+    }
+    root = map[root];
+  }
+}
+
 void ExprGraph::optimise() {
   canonicalise();
   factor_sums();
+  rebuild();
   canonicalise();
   extract_shared_pairs();
 }

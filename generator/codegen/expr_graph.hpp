@@ -71,7 +71,9 @@ class ExprGraph {
   // magnitude, as products: a*x + a*y -> a*(x + y), 2*x - 2*y -> 2*(x - y). Only terms
   // used by that sum alone are split. Returns the number of sums rewritten.
   int factor_sums();
-  // canonicalise, factor_sums, extract_shared_pairs.
+  // Re-creates the graph through the simplifying constructors (after in-place rewrites).
+  void rebuild();
+  // canonicalise, factor_sums, rebuild, canonicalise, extract_shared_pairs.
   void optimise();
 
   int number(double v);

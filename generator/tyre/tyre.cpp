@@ -75,7 +75,10 @@ TyreContact contact(const WheelMotion& w, const TyreParameters& p, SlipVariant v
   c.v_cx = c.v_ax + c.r_dot_el;
 
   const ex penetration = -c.height;
-  c.Fz = nstep(penetration) * nramp(p.k_vertical * penetration - p.c_vertical * c.height_rate);
+  // 1 while the tyre touches the road, 0 in the air: no horizontal force without contact.
+  const ex contact = nstep(penetration);
+  c.in_contact = contact;
+  c.Fz = contact * nramp(p.k_vertical * penetration - p.c_vertical * c.height_rate);
   const ex Ck = p.C_kappa + p.C_kappa_load * c.Fz;
   const ex Ca = p.C_alpha + p.C_alpha_load * c.Fz;
   c.spring_energy = GiNaC::numeric(1, 2) * p.k_vertical * pow(nramp(penetration), 2);
@@ -93,16 +96,18 @@ TyreContact contact(const WheelMotion& w, const TyreParameters& p, SlipVariant v
       c.kappa = states.kappa;
       c.alpha = states.alpha;
       const ex speed = nabs(c.v_cx);
-      c.state_rates = {(-c.v_sx - speed * c.kappa) / p.sigma_kappa,
-                       (-c.v_sy - speed * c.alpha) / p.sigma_alpha};
+      // In the air the slip input is off and the deflections relax freely, so the tyre
+      // still only dissipates: d/dt(C sigma kappa^2 / 2) + Fx v_sx = -C |v_cx| kappa^2.
+      c.state_rates = {(-contact * c.v_sx - speed * c.kappa) / p.sigma_kappa,
+                       (-contact * c.v_sy - speed * c.alpha) / p.sigma_alpha};
       // Energy in the tyre's relaxation springs (exact for load-independent stiffness).
       c.spring_energy += GiNaC::numeric(1, 2) * (p.C_kappa * p.sigma_kappa * pow(c.kappa, 2) +
                                                  p.C_alpha * p.sigma_alpha * pow(c.alpha, 2));
       break;
     }
   }
-  c.Fx = Ck * c.kappa;
-  c.Fy = Ca * c.alpha + p.C_gamma * c.camber;
+  c.Fx = contact * Ck * c.kappa;
+  c.Fy = contact * (Ca * c.alpha + p.C_gamma * c.camber);
   c.force = c.Fx * c.e_l + c.Fy * c.e_t + c.Fz * c.n;
   return c;
 }

@@ -19,9 +19,11 @@
 //        the sign of eq. 6: the printed eq. 18 has a doubled minus), v_x = v_cx or v_ax;
 //   or first-order relaxation: sigma_k kappa' + |v_cx| kappa = -v_sx, likewise alpha.
 //   Forces on the wheel at the contact point: F = Fx e_l + Fy e_t + Fz n with
-//   Fx = Ck kappa, Fy = Ca alpha + Cg gamma, Ck = Ck0 + Ckn Fz, Ca = Ca0 + Can Fz,
-//   gamma = -asin(n . e_s) the camber angle (positive leaning towards +e_t), and
-//   Fz = step(-d) max(0, -k d - c d') (unilateral: no pull once the wheel lifts off).
+//   Fx = s Ck kappa, Fy = s (Ca alpha + Cg gamma), Ck = Ck0 + Ckn Fz, Ca = Ca0 + Can Fz,
+//   gamma = -asin(n . e_s) the camber angle (positive leaning towards +e_t),
+//   Fz = s max(0, -k d - c d') (unilateral: no pull once the wheel lifts off), and
+//   s = step(-d) the contact indicator: a wheel in the air feels no force, and its relaxed
+//   slips decay (the slip velocity drives them only in contact).
 #pragma once
 
 #include "core/symbols.hpp"
@@ -108,6 +110,7 @@ struct TyreContact {
   ex r_dot_el_eq17;    // the closed form of eq. (17)
   ex v_cx;             // v_ax + r' . e_l
   ex kappa, alpha;     // slip (expressions, or the relaxation states)
+  ex in_contact;       // 1 while the tyre is compressed, 0 in the air
   ex Fx, Fy, Fz;
   Vec3 force;          // Fx e_l + Fy e_t + Fz n, on the wheel at its contact point
   ex spring_energy;    // vertical spring, plus the relaxation springs (constant stiffness)

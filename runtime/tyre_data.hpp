@@ -1,5 +1,5 @@
 // Tyre data for the tyred bicycle, read from a documented text file of its own
-// (data/tyres/*.txt): `name = value` lines, a field applying to both wheels, or with the
+// (runtime/data/tyres/*.txt): `name = value` lines, a field applying to both wheels, or with the
 // suffix R (rear) or F (front) for one wheel.
 //
 //   kz           vertical stiffness [N/m]

@@ -17,7 +17,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/wheel_and_generator.cmake)
 
 # The tyred bicycle (issue: bicycle with tyre models).
 bikedyn_test(test_bicycle SOURCES test_bicycle.cpp LIBS bikedyn_runtime bikedyn_model_bicycle_relax)
-target_compile_definitions(test_bicycle PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(test_bicycle PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")
 
 # The no-slip Whipple bicycle (issue 4). The published benchmark numbers are read from the
 # shared reference, ../shared from the project's root.
@@ -27,7 +27,7 @@ bikedyn_test(test_whipple_simulation SOURCES test_whipple_simulation.cpp support
   LIBS bikedyn_runtime bikedyn_model_whipple)
 target_link_options(test_whipple_simulation PRIVATE -rdynamic)
 foreach(t test_whipple test_whipple_simulation)
-  target_compile_definitions(${t} PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+  target_compile_definitions(${t} PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data"
     BIKEDYN_BENCHMARK_JSON="${BIKEDYN_BENCHMARK_JSON}")
 endforeach()
 
@@ -38,3 +38,8 @@ bikedyn_test(test_realtime SOURCES test_realtime.cpp support/allocation_counter.
 # The tyre needs contact for every force (a wheel in the air).
 bikedyn_test(test_tyre_contact SOURCES test_tyre_contact.cpp
              LIBS bikedyn_runtime bikedyn_model_wheel_vcx bikedyn_model_wheel_vax bikedyn_model_wheel_relax)
+
+# Benchmark programs (speed is measured by these, never by tests with time limits).
+if(BIKEDYN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,4 +1,4 @@
-// Parameter files: good inputs (the reference BicycleParameters files in data/bicycles)
+// Parameter files: good inputs (the reference BicycleParameters files in runtime/data/bicycles)
 // read correctly, and bad inputs fail with a message that names the file and the field.
 #include "bicycle_parameters.hpp"
 #include "parameters.hpp"

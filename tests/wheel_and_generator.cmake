@@ -36,4 +36,4 @@ endforeach()
 
 bikedyn_test(test_codegen SOURCES test_codegen.cpp LIBS bikegen_lib)
 bikedyn_test(test_parameters SOURCES test_parameters.cpp LIBS bikedyn_runtime)
-target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")

@@ -41,7 +41,7 @@ struct BicycleSource {
   void add_options(CLI::App* c) {
     c->add_option("--bicycle", bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
         ->check(CLI::ExistingFile);
-    c->add_option("--tyres", tyre_file, "tyre data file (default: data/tyres/bicycle_default.txt values)")
+    c->add_option("--tyres", tyre_file, "tyre data file (default: the values of runtime/data/tyres/bicycle_default.txt)")
         ->check(CLI::ExistingFile);
     c->add_option("--stiffness", stiffness,
                   "scale tyre stiffnesses by this factor and relaxation lengths by its inverse (towards no slip)")

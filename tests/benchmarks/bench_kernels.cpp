@@ -2,7 +2,7 @@
 // default parameters baked in (wheel_vcx_baked), and of the simulator's full right-hand
 // side and Jacobian for every wheel model. At the end a table gives baked / runtime per
 // kernel, from the times measured in this run.
-//   build/benchmarks/bench_kernels [--benchmark_repetitions=5] [--benchmark_filter=...]
+//   build/tests/benchmarks/bench_kernels [--benchmark_repetitions=5] [--benchmark_filter=...]
 // On a shared machine use repetitions: the table then takes the medians.
 #include "support/model_kernels.hpp"
 #include "support/wheel_states.hpp"

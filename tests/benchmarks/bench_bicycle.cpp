@@ -1,7 +1,7 @@
 // Speed of the tyred bicycle (bicycle_relax): one point of an eigenvalue sweep (steady
 // state + exact linearisation + eigenvalues), and one right-hand side and Jacobian of the
 // integrator, each also as a ratio to the generated dynamics kernel timed in the same
-// process. Run: build/benchmarks/bench_bicycle [--benchmark_min_time=0.5s]
+// process. Run: build/tests/benchmarks/bench_bicycle [--benchmark_min_time=0.5s]
 #include "bicycle_modes.hpp"
 #include "realtime_stepper.hpp"
 

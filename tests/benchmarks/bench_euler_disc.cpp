@@ -4,7 +4,7 @@
 // Jacobians, error-test and Newton failures. "integrate" advances straight to the end;
 // "sampled" also records states and outputs every millisecond, as the CLI does;
 // "fd_jacobian" replaces the generated Jacobian by CVODE's difference quotients.
-//   build/benchmarks/bench_euler_disc [--benchmark_filter=...]
+//   build/tests/benchmarks/bench_euler_disc [--benchmark_filter=...]
 #include "simulator.hpp"
 #include "wheel.hpp"
 

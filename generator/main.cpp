@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -29,6 +32,53 @@ std::vector<codegen::GeneratedKernel> generate_all(const std::vector<codegen::Ke
   return out;
 }
 
+// A parameter set to bake: `name = value` lines (`value+/-uncertainty` and `#` comments
+// allowed, as in the BicycleParameters format, whose `lam` is the model's `lambda`).
+std::map<std::string, double> read_parameter_set(const std::string& path, const SymbolRegistry& reg) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read parameter set " + path);
+  std::map<std::string, double> values;
+  std::string line;
+  int n = 0;
+  auto trim = [](std::string x) {
+    const auto b = x.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return std::string();
+    return x.substr(b, x.find_last_not_of(" \t\r") - b + 1);
+  };
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string where = path + ":" + std::to_string(n);
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw std::runtime_error(where + ": expected 'name = value'");
+    std::string name = trim(line.substr(0, eq));
+    std::string value = trim(line.substr(eq + 1));
+    value = trim(value.substr(0, value.find("+/-")));
+    bool known = false;
+    for (const auto& p : reg.of(SymbolKind::kParameter)) known |= p.name == name;
+    if (!known && name == "lam") name = "lambda";
+    std::string all;
+    for (const auto& p : reg.of(SymbolKind::kParameter)) {
+      known |= p.name == name;
+      all += (all.empty() ? "" : ", ") + p.name;
+    }
+    if (!known) throw std::runtime_error(where + ": the model has no parameter '" + name + "'; expected one of: " + all);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !std::isfinite(v))
+      throw std::runtime_error(where + ": field '" + name + "': '" + value + "' is not a finite number");
+    if (values.count(name)) throw std::runtime_error(where + ": field '" + name + "' given twice");
+    values[name] = v;
+  }
+  return values;
+}
+
 long total_ops(const std::vector<codegen::GeneratedKernel>& v) {
   long n = 0;
   for (const auto& k : v) n += k.code.ops.total();
@@ -43,10 +93,16 @@ int main(int argc, char** argv) {
   std::string out_dir;
   std::vector<std::string> only;
   bool list = false, quiet = false;
+  std::string bake_file, bake_name;
   app.add_option("--templates", templates, "folder of the mustache templates")->check(CLI::ExistingDirectory);
   app.add_option("-o,--out", out_dir, "output folder (one sub-folder per model)");
   app.add_option("-m,--model", only, "generate only these models (default: all)");
   app.add_flag("--list", list, "list the models and exit");
+  app.add_option("--bake", bake_file,
+                 "bake this parameter set (name = value lines; missing ones keep their defaults) into the "
+                 "constants of one --model, emitted as --bake-name")
+      ->check(CLI::ExistingFile);
+  app.add_option("--bake-name", bake_name, "name (C prefix and folder) of the baked model (default <model>_<file>)");
   app.add_flag("-q,--quiet", quiet, "print only errors");
   CLI11_PARSE(app, argc, argv);
 
@@ -71,6 +127,34 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!bake_file.empty()) {
+      // One model, one parameter set: only its baked variant is emitted.
+      if (wanted.size() != 1) {
+        std::cerr << "bikegen: --bake needs exactly one --model\n";
+        return 2;
+      }
+      for (const auto& entry : cat) {
+        if (!wanted.count(entry.name)) continue;
+        ModelDefinition def = entry.make();
+        const auto values = read_parameter_set(bake_file, *def.symbols);
+        std::string name = bake_name;
+        if (name.empty()) name = def.name + "_" + std::filesystem::path(bake_file).stem().string();
+        for (char& ch : name)
+          if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+        const auto specs = standard_kernels(def);
+        const auto kernels = generate_all(specs, *def.symbols);
+        const auto baked = generate_all(specs, *def.symbols, &values);
+        codegen::EmitOptions opt{templates, out_dir, values};
+        codegen::emit_model(def, name, baked, kernels, baked,
+                            "baked: the parameter set " + std::filesystem::path(bake_file).filename().string() +
+                                " (the table's defaults) is compiled in; p is ignored",
+                            opt);
+        if (!quiet)
+          std::cout << fmt::format("{:<16} baked from {} ({} values): {} ops ({} with runtime parameters)\n", name,
+                                   bake_file, values.size(), total_ops(baked), total_ops(kernels));
+      }
+      return 0;
+    }
     for (const auto& entry : cat) {
       if (!wanted.empty() && !wanted.count(entry.name)) continue;
       auto t0 = std::chrono::steady_clock::now();

@@ -43,3 +43,9 @@ bikedyn_test(test_tyre_contact SOURCES test_tyre_contact.cpp
 if(BIKEDYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# bikegen --bake with a parameter file.
+add_test(NAME bikegen_bakes_a_parameter_file
+         COMMAND ${CMAKE_COMMAND} -DBIKEGEN=$<TARGET_FILE:bikegen> -DTEMPLATES=${CMAKE_SOURCE_DIR}/templates
+                 -DBICYCLE=${CMAKE_SOURCE_DIR}/runtime/data/bicycles/CrescendoBenchmark.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bake_test -P ${CMAKE_CURRENT_SOURCE_DIR}/bake_parameter_set.cmake)

@@ -193,7 +193,14 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     if (tk.symbols == SymbolKind::kAuxiliary) {
       for (const auto& o : m.outputs) add_entry(o.name, o.unit, o.description, 0.0);
     } else {
-      for (const auto& s : r.of(tk.symbols)) add_entry(s.name, s.unit, s.description, s.default_value);
+      for (const auto& s : r.of(tk.symbols)) {
+        double def = s.default_value;
+        if (tk.symbols == SymbolKind::kParameter) {
+          auto it = opt.parameter_values.find(s.name);
+          if (it != opt.parameter_values.end()) def = it->second;
+        }
+        add_entry(s.name, s.unit, s.description, def);
+      }
     }
     t.set("entries", entries);
     t.set("count", std::to_string(index));

@@ -5,6 +5,7 @@
 #include "core/model.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace bikegen::codegen {
 struct EmitOptions {
   std::filesystem::path templates_dir;
   std::filesystem::path output_dir;  // the model folder is output_dir / prefix
+  // Parameter values shown as the defaults of the tables (a baked parameter set); others
+  // keep their registry defaults.
+  std::map<std::string, double> parameter_values = {};
 };
 
 struct EmittedModel {

@@ -49,3 +49,8 @@ add_test(NAME bikegen_bakes_a_parameter_file
          COMMAND ${CMAKE_COMMAND} -DBIKEGEN=$<TARGET_FILE:bikegen> -DTEMPLATES=${CMAKE_SOURCE_DIR}/templates
                  -DBICYCLE=${CMAKE_SOURCE_DIR}/runtime/data/bicycles/CrescendoBenchmark.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bake_test -P ${CMAKE_CURRENT_SOURCE_DIR}/bake_parameter_set.cmake)
+
+# Bad input on the command line.
+add_test(NAME bikesim_refuses_bad_input
+         COMMAND ${CMAKE_COMMAND} -DBIKESIM=$<TARGET_FILE:bikesim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_errors
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)

@@ -35,7 +35,17 @@ struct BicycleSource {
   }
   BikeSim::Params parameters() const {
     BikeSim::Params p = bicycle_model_parameters<Bike>(bicycle(), tyres());
-    apply_overrides<Bike>("", params, p.data());
+    ParameterOrigins origin = apply_overrides<Bike>("", params, p.data());
+    for (int i = 0; i < Bike::kNp; ++i)
+      if (origin[i] == "default") origin[i] = bicycle_file.empty() ? "the benchmark or tyre defaults" : bicycle_file;
+    // Overrides are checked as a bicycle file is, and the tyres for physical sense.
+    BicycleParameters b;
+    for (const char* n : BicycleParameters::names()) b[n] = p[ModelInfo<Bike>::p(n)];
+    validate(b, params.empty() ? bicycle_name() : bicycle_name() + " with --param overrides");
+    for (const char* s : {"R", "F"}) {
+      for (const char* n : {"kz", "sa", "sk"}) require<Bike>(p.data(), origin, std::string(n) + s, true);
+      for (const char* n : {"cz", "Ck", "Ckn", "Ca", "Can", "Cg"}) require<Bike>(p.data(), origin, std::string(n) + s, false);
+    }
     return p;
   }
   void add_options(CLI::App* c) {

@@ -15,10 +15,19 @@
 
 namespace bikedyn::cli {
 
-// Applies a parameter file and `name=value` overrides to p.
+// Where each parameter's value came from ("default", "file:line", "--param name=value"),
+// for error messages.
+using ParameterOrigins = std::vector<std::string>;
+
+// Applies a parameter file and `name=value` overrides to p; returns the origins.
 template <class Model>
-void apply_overrides(const std::string& file, const std::vector<std::string>& overrides, double* p) {
-  if (!file.empty()) apply_parameters(read_parameter_file(file), Model::p_names(), p);
+ParameterOrigins apply_overrides(const std::string& file, const std::vector<std::string>& overrides, double* p) {
+  ParameterOrigins origin(Model::kNp, "default");
+  if (!file.empty()) {
+    const ParameterFile f = read_parameter_file(file);
+    apply_parameters(f, Model::p_names(), p);
+    for (const auto& [name, v] : f.values) origin[ModelInfo<Model>::p(name)] = file + ":" + std::to_string(v.line);
+  }
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("--param expects name=value, got '" + o + "'");
@@ -32,8 +41,23 @@ void apply_overrides(const std::string& file, const std::vector<std::string>& ov
     }
     if (used == 0 || used != o.size() - eq - 1 || !std::isfinite(v))
       throw std::invalid_argument("--param " + name + ": '" + o.substr(eq + 1) + "' is not a finite number");
-    p[ModelInfo<Model>::p(name)] = v;
+    const int i = ModelInfo<Model>::p(name);
+    p[i] = v;
+    origin[i] = "--param " + o;
   }
+  return origin;
+}
+
+// Checks a parameter against a bound; the message names the field, its origin and what
+// was expected.
+template <class Model>
+void require(const double* p, const ParameterOrigins& origin, const std::string& name, bool strictly_positive) {
+  const int i = ModelInfo<Model>::p(name);
+  const bool ok = strictly_positive ? p[i] > 0 : p[i] >= 0;
+  if (!ok)
+    throw std::invalid_argument(fmt::format("parameter '{}' = {} (from {}) must be {} ({} [{}])", name, p[i], origin[i],
+                                            strictly_positive ? "positive" : "non-negative",
+                                            Model::p_descriptions()[i], Model::p_units()[i]));
 }
 
 // A user limit "name<value" (stop when the output falls below value) or "name>value"

@@ -32,11 +32,31 @@ struct EulerDiscOptions {
   std::vector<std::string> params;
 };
 
+// Physical sense of the single wheel's parameters: positive mass, radius, inertias and
+// vertical stiffness, the axisymmetric disc's triangle inequality Iyy <= 2 Ixx, non-negative
+// damping and slip stiffnesses, positive regularisation speed or relaxation lengths.
+template <class Model>
+void validate_wheel_parameters(const double* p, const ParameterOrigins& origin) {
+  for (const char* n : {"m", "Ixx", "Iyy", "r", "kz"}) require<Model>(p, origin, n, true);
+  for (const char* n : {"g", "cz", "Ck", "Ckn", "Ca", "Can", "Cg"}) require<Model>(p, origin, n, false);
+  for (int i = 0; Model::p_names()[i]; ++i) {
+    const std::string n = Model::p_names()[i];
+    if (n == "eps" || n == "sk" || n == "sa") require<Model>(p, origin, n, true);
+  }
+  const int ixx = ModelInfo<Model>::p("Ixx"), iyy = ModelInfo<Model>::p("Iyy");
+  if (p[iyy] > 2 * p[ixx])
+    throw std::invalid_argument(fmt::format(
+        "parameters Iyy = {} (from {}) and Ixx = {} (from {}) violate the triangle inequality of a disc: Iyy must "
+        "not exceed 2 Ixx = Ixx + Izz, which no rigid body can",
+        p[iyy], origin[iyy], p[ixx], origin[ixx]));
+}
+
 template <class Model>
 int run_euler_disc(const EulerDiscOptions& o) {
   using Sim = Simulator<Model>;
   typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
-  apply_overrides<Model>(o.params_file, o.params, p.data());
+  const ParameterOrigins origin = apply_overrides<Model>(o.params_file, o.params, p.data());
+  validate_wheel_parameters<Model>(p.data(), origin);
   SolverOptions so;
   so.rtol = o.rtol;
   so.atol = o.atol;

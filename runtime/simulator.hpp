@@ -127,6 +127,12 @@ class Simulator {
     const double* u = x + kNq;
     const double* z = x + kNq + kNu;
     inputs_at(t, x, inputs_.data());
+    // A non-finite input cannot be cured by a smaller step: fatal, naming the input.
+    for (int i = 0; i < kNin; ++i)
+      if (!std::isfinite(inputs_[i])) {
+        std::snprintf(error_, sizeof error_, "input %s is not finite at t = %.9g", Model::inputs_names()[i], t);
+        return -1;
+      }
     // One fused kernel: M, f, q' and z' (kinematics and relaxation written in place).
     int s = Model::step_terms(t, q, u, z, inputs_.data(), p_.data(), M_.data(), f_.data(), xdot,
                               kNz > 0 ? xdot + kNq + kNu : nullptr);
@@ -326,6 +332,19 @@ class Simulator {
         check_flag(CVodeSetStopTime(cv_.get(), stop), "CVodeSetStopTime");
       }
       if (flag >= 0 && flag != CV_ROOT_RETURN && t_ < t_out) flag = advance(t_out);
+      if (flag >= 0) {
+        for (int i = 0; i < kN; ++i)
+          if (!std::isfinite(y_.data()[i])) {
+            // Never record such a state: the run ends with the last good sample.
+            r.stop = StopKind::kSolverFailure;
+            r.message = "the state " + ModelInfo<Model>::state_names()[i] + " became non-finite at t = " +
+                        std::to_string(t_) + (error_[0] ? std::string(" (") + error_ + ")" : std::string());
+            r.t_stop = r.t.back();
+            r.stats = stats();
+            r.stats += before;
+            return r;
+          }
+      }
       if (flag < 0) {
         r.stop = StopKind::kSolverFailure;
         r.message = std::string("CVODE stopped (") + CVodeGetReturnFlagName(flag) + ") at t = " +

@@ -373,3 +373,22 @@ TEST(BicycleRealTime, FixedStepRosenbrockAt1kHzFollowsCvodeWithSecondOrderConver
   EXPECT_LT(e1, 1e-3 * peak);
   EXPECT_LT(r1, 2e-2 * peak_rate);
 }
+
+TEST(BicycleResponse, AFailingRunKeepsItsSamplesAndSaysWhereAndWhy) {
+  // A controller that goes wrong at t = 1 s: the steer torque becomes NaN. The kernels
+  // report the non-finite outputs, CVODE gives up, and the run keeps what it computed.
+  BikeSim sim(default_params());
+  const SteadyState s = upright_steady_state(sim, 5.0);
+  const int it = Info::input("T_steer");
+  sim.set_inputs([it](double t, const double*, double* in) { in[it] = t < 1.0 ? 0.1 : std::nan(""); });
+  const SimulationResult r = sim.run(s.x, 0.0, 3.0, 0.01);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.stop, StopKind::kSolverFailure);
+  // The input is named, and the run ends at the last step CVODE completed before t = 1.
+  EXPECT_NE(r.message.find("input T_steer is not finite at t = 1"), std::string::npos) << r.message;
+  EXPECT_LT(r.t_stop, 1.0);
+  EXPECT_GT(r.t_stop, 0.95);
+  ASSERT_GE(r.samples(), 100u);  // every sample before the failure, all of them finite
+  for (std::size_t k = 0; k < r.samples(); ++k)
+    for (int i = 0; i < r.n_state; ++i) ASSERT_TRUE(std::isfinite(r.state(k, i))) << "sample " << k;
+}

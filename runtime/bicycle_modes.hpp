@@ -56,7 +56,7 @@ inline const std::vector<std::string>& in_plane_states() {
 namespace detail {
 
 inline Eigen::MatrixXd block_of(const LinearModel& lm, const std::vector<std::string>& names,
-                                std::vector<std::string>* present) {
+                                std::vector<std::string>* present, std::vector<int>* indices = nullptr) {
   std::vector<int> idx;
   for (const auto& n : names)
     for (std::size_t i = 0; i < lm.states.size(); ++i)
@@ -64,6 +64,7 @@ inline Eigen::MatrixXd block_of(const LinearModel& lm, const std::vector<std::st
         idx.push_back(static_cast<int>(i));
         present->push_back(n);
       }
+  if (indices) *indices = idx;
   Eigen::MatrixXd A(idx.size(), idx.size());
   for (std::size_t r = 0; r < idx.size(); ++r)
     for (std::size_t c = 0; c < idx.size(); ++c) A(r, c) = lm.A(idx[r], idx[c]);
@@ -97,14 +98,14 @@ BicycleEigen bicycle_eigen(Simulator<Model>& sim, double v) {
   out.steady_residual = st.residual;
   const double w = sim.parameters()[Info::p("w")];
   const double rR = sim.parameters()[Info::p("rR")], rF = sim.parameters()[Info::p("rF")];
-  for (const auto& a : lateral_states())
-    for (const auto& b : in_plane_states())
-      for (const auto& [r, c] : {std::pair{a, b}, std::pair{b, a}})
-        out.block_coupling = std::max(out.block_coupling, std::fabs(lm.A(lm.index(r), lm.index(c))));
-
   // Lateral block.
-  std::vector<std::string> lat_names;
-  const Eigen::MatrixXd L = detail::block_of(lm, lateral_states(), &lat_names);
+  std::vector<std::string> lat_names, ip_names;
+  std::vector<int> lat_idx, ip_idx;
+  const Eigen::MatrixXd L = detail::block_of(lm, lateral_states(), &lat_names, &lat_idx);
+  const Eigen::MatrixXd P = detail::block_of(lm, in_plane_states(), &ip_names, &ip_idx);
+  for (int a : lat_idx)
+    for (int b : ip_idx)
+      out.block_coupling = std::max({out.block_coupling, std::fabs(lm.A(a, b)), std::fabs(lm.A(b, a))});
   Eigen::EigenSolver<Eigen::MatrixXd> el(L);
   std::vector<int> order(L.rows());
   for (int i = 0; i < L.rows(); ++i) order[i] = i;
@@ -177,8 +178,6 @@ BicycleEigen bicycle_eigen(Simulator<Model>& sim, double v) {
   }
 
   // In-plane block: label by the dominant motion.
-  std::vector<std::string> ip_names;
-  const Eigen::MatrixXd P = detail::block_of(lm, in_plane_states(), &ip_names);
   Eigen::EigenSolver<Eigen::MatrixXd> ep(P);
   double scale = 0;
   for (int k = 0; k < P.rows(); ++k) scale = std::max(scale, std::abs(ep.eigenvalues()[k]));

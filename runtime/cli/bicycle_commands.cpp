@@ -145,13 +145,13 @@ int run_simulate(const SimulateOptions& o) {
     Eigen::Matrix<double, BikeSim::kN, 1> xd;
     Eigen::Matrix<double, 12, 1> h;
     double in[Bike::kNinputs];
+    sim.set_inputs([&in](double, const double*, double* w) {
+      for (int j = 0; j < Bike::kNinputs; ++j) w[j] = in[j];
+    });
     for (std::size_t k = 0; k < r.samples(); ++k) {
       const double* x = &r.x[k * r.n_state];
       for (double& v : in) v = 0;
       for (const auto& [i, p] : pulses) in[i] += p.at(r.t[k]);
-      sim.set_inputs([&](double, const double*, double* w) {
-        for (int j = 0; j < Bike::kNinputs; ++j) w[j] = in[j];
-      });
       sim.rhs(r.t[k], x, xd.data());
       Bike::head_motion(r.t[k], x, x + Bike::kNq, x + Bike::kNq + Bike::kNu, in, sim.parameters().data(),
                         xd.data() + Bike::kNq, h.data());

@@ -163,31 +163,16 @@ int run_simulate(const SimulateOptions& o) {
   const std::string dir = ensure_dir(o.out);
   const std::string base = dir + "/bicycle_" + sc.name;
   {
-    std::vector<std::string> header{"t"};
-    std::vector<std::vector<double>> cols{r.t};
-    for (int i = 0; i < r.n_state; ++i) {
-      header.push_back(r.state_names[i]);
-      std::vector<double> c(r.samples());
-      for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.state(k, i);
-      cols.push_back(std::move(c));
-    }
-    for (int i = 0; i < r.n_outputs; ++i) {
-      header.push_back(r.output_names[i]);
-      cols.push_back(output_column(r, r.output_names[i]));
-    }
     const char* head_names[12] = {"head_ax", "head_ay", "head_az", "head_fx", "head_fy", "head_fz",
                                   "head_wx", "head_wy", "head_wz", "head_alphax", "head_alphay", "head_alphaz"};
-    for (int j = 0; j < 12; ++j) {
-      header.push_back(head_names[j]);
-      cols.push_back(head[j]);
-    }
-    header.push_back("linear_roll");
-    cols.push_back(lin_roll);
-    header.push_back("linear_steer_rate");
-    cols.push_back(lin_steer_rate);
-    write_csv(base + ".csv", header, cols);
+    std::vector<std::pair<std::string, std::vector<double>>> extra;
+    for (int j = 0; j < 12; ++j) extra.push_back({head_names[j], head[j]});
+    extra.push_back({"linear_roll", lin_roll});
+    extra.push_back({"linear_steer_rate", lin_steer_rate});
+    write_result_csv(r, base + ".csv", extra);
     std::cout << "  wrote " << base << ".csv (states, outputs, head-point cueing in rear-frame axes, linear model)\n";
   }
+
   if (o.plot) {
     auto deg = [](std::vector<double> v) {
       for (double& x : v) x *= 180.0 / M_PI;

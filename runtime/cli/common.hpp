@@ -90,8 +90,10 @@ inline void print_stats(const SolverStats& s) {
       s.newton_conv_fails, s.projections, s.last_step);
 }
 
-// Writes t, every state and every output of a run to a CSV file.
-inline void write_result_csv(const SimulationResult& r, const std::string& path) {
+// Writes t, every state and every output of a run to a CSV file, then any extra columns
+// (one value per sample).
+inline void write_result_csv(const SimulationResult& r, const std::string& path,
+                             const std::vector<std::pair<std::string, std::vector<double>>>& extra = {}) {
   std::vector<std::string> header{"t"};
   std::vector<std::vector<double>> cols{r.t};
   for (int i = 0; i < r.n_state; ++i) {
@@ -105,6 +107,10 @@ inline void write_result_csv(const SimulationResult& r, const std::string& path)
     std::vector<double> c(r.samples());
     for (std::size_t k = 0; k < r.samples(); ++k) c[k] = r.output(k, i);
     cols.push_back(std::move(c));
+  }
+  for (const auto& [name, values] : extra) {
+    header.push_back(name);
+    cols.push_back(values);
   }
   write_csv(path, header, cols);
 }

@@ -1,13 +1,14 @@
 # The runtime: integrates and linearises generated models. Never includes GiNaC.
 add_library(bikedyn_runtime STATIC
-  csv.cpp
-  plot.cpp
-  parameters.cpp
-  bicycle_parameters.cpp
-  tyre_data.cpp
-  benchmark_linear.cpp
-  eigen_plot.cpp
+  bikedyn/io/csv.cpp
+  bikedyn/io/plot.cpp
+  bikedyn/io/parameters.cpp
+  bikedyn/io/bicycle_parameters.cpp
+  bikedyn/io/tyre_data.cpp
+  bikedyn/io/eigen_plot.cpp
+  bikedyn/vehicles/whipple/benchmark_linear.cpp
 )
+# Public headers are included as "bikedyn/<module>/<file>.hpp".
 target_include_directories(bikedyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bikedyn_runtime PUBLIC
   Eigen3::Eigen fmt::fmt

@@ -19,9 +19,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/wheel_and_generator.cmake)
 bikedyn_test(test_bicycle SOURCES test_bicycle.cpp LIBS bikedyn_runtime bikedyn_model_bicycle_relax)
 target_compile_definitions(test_bicycle PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")
 
-# The no-slip Whipple bicycle (issue 4). The published benchmark numbers are read from the
-# shared reference, ../shared from the project's root.
-set(BIKEDYN_BENCHMARK_JSON ${CMAKE_SOURCE_DIR}/../shared/reference/meijaard2007_benchmark.json)
+# The no-slip Whipple bicycle (issue 4). The published benchmark numbers (tests/data, copied
+# from Meijaard et al. 2007 with their source inside the file).
+set(BIKEDYN_BENCHMARK_JSON ${CMAKE_CURRENT_SOURCE_DIR}/data/meijaard2007_benchmark.json)
 bikedyn_test(test_whipple SOURCES test_whipple.cpp LIBS bikedyn_runtime bikedyn_model_whipple nlohmann_json::nlohmann_json)
 bikedyn_test(test_whipple_simulation SOURCES test_whipple_simulation.cpp support/allocation_counter.cpp
   LIBS bikedyn_runtime bikedyn_model_whipple)

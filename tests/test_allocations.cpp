@@ -7,8 +7,8 @@
 #include "support/wheel_models.hpp"
 #include "support/wheel_states.hpp"
 
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TYPED_TEST_SUITE(SimulatorAllocationTest, WheelVariants, ModelNames);
 
 TYPED_TEST(SimulatorAllocationTest, RhsJacobianAndOutputsAllocateNothing) {
   using Model = TypeParam;
-  using Sim = Simulator<Model>;
+  using Sim = OdeSystem<Model>;
   const typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
   Sim sim(p);
   const typename Sim::State x = rolling_wheel_state<Model>(p, RollingWheelStart{});
@@ -94,7 +94,7 @@ TYPED_TEST(SimulatorAllocationTest, CvodeStepsAfterPrepareAllocateNothing) {
     const auto advanced = count_allocations([&] {
       for (int k = 1; k <= 2000 && flag >= 0 && flag != CV_ROOT_RETURN; ++k) flag = sim.advance(1e-3 * k);
     });
-    ASSERT_GE(flag, 0) << sim.last_error();
+    ASSERT_GE(flag, 0) << sim.system().last_error();
     EXPECT_EQ(advanced.allocations(), 0) << (with_stop ? "with" : "without") << " a stop condition, "
                                          << sim.stats().steps << " steps by advance() to t = " << sim.time()
                                          << " allocated:\n"
@@ -104,7 +104,7 @@ TYPED_TEST(SimulatorAllocationTest, CvodeStepsAfterPrepareAllocateNothing) {
       for (int k = 0; k < 2000 && flag >= 0 && flag != CV_ROOT_RETURN && flag != CV_TSTOP_RETURN; ++k)
         flag = sim.step(10.0);
     });
-    ASSERT_GE(flag, 0) << sim.last_error();
+    ASSERT_GE(flag, 0) << sim.system().last_error();
     EXPECT_EQ(stepped.allocations(), 0) << (with_stop ? "with" : "without") << " a stop condition, "
                                         << sim.stats().steps - steps_before << " calls of step() allocated:\n"
                                         << allocation_sites();

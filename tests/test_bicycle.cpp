@@ -1,10 +1,10 @@
 // The Whipple bicycle with tyres (bicycle_relax): exact Jacobians, mass matrix, steady
 // state, the stiff-tyre limit against the published benchmark, energy, time responses.
-#include "bicycle_identify.hpp"
-#include "bicycle_modes.hpp"
-#include "realtime_stepper.hpp"
-#include "bicycle_scenarios.hpp"
-#include "csv.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_identify.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
+#include "bikedyn/integrate/realtime_stepper.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_scenarios.hpp"
+#include "bikedyn/io/csv.hpp"
 #include "support/finite_differences.hpp"
 #include "support/model_kernels.hpp"
 
@@ -19,22 +19,23 @@
 
 using namespace bikedyn;
 using Bike = models::BicycleRelax;
+using BikeSys = OdeSystem<Bike>;
 using BikeSim = Simulator<Bike>;
 using Info = ModelInfo<Bike>;
 
 namespace {
 
-BikeSim::Params default_params() {
+BikeSys::Params default_params() {
   return bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), default_tyres());
 }
 
 // A random state with both tyres compressed between 0.5 and 2 static deflections: random
 // orientation (roll up to 0.6 rad, any heading, steer up to 0.4 rad), speeds and slips,
 // then the height and pitch adjusted (secant steps) so that the contacts press the road.
-BikeSim::State random_state(std::mt19937& rng, BikeSim& sim) {
+BikeSys::State random_state(std::mt19937& rng, BikeSys& sim) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const auto& p = sim.parameters();
-  BikeSim::State x;
+  BikeSys::State x;
   x.setZero();
   const double roll = 0.6 * U(rng), yaw = M_PI * U(rng), v = 5.0 + 3.0 * U(rng);
   double pitch = 0.0;
@@ -86,11 +87,11 @@ BikeSim::State random_state(std::mt19937& rng, BikeSim& sim) {
 
 // Random states whose tyres are loaded away from the kinks of the normal force: the
 // damping must not cancel more than half the spring force (see finite_differences.hpp).
-BikeSim::State random_loaded_state(std::mt19937& rng, BikeSim& sim) {
+BikeSys::State random_loaded_state(std::mt19937& rng, BikeSys& sim) {
   const auto& p = sim.parameters();
   Eigen::Matrix<double, Bike::kNoutputs, 1> y;
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    BikeSim::State x = random_state(rng, sim);
+    BikeSys::State x = random_state(rng, sim);
     sim.outputs(0, x.data(), y.data());
     const double springR = -p[Info::p("kzR")] * y[Info::output("heightR")];
     const double springF = -p[Info::p("kzF")] * y[Info::output("heightF")];
@@ -104,14 +105,14 @@ BikeSim::State random_loaded_state(std::mt19937& rng, BikeSim& sim) {
 }  // namespace
 
 TEST(BicycleJacobians, MatchCentralDifferencesAtRandomValidStates) {
-  BikeSim sim(default_params());
+  BikeSys sim(default_params());
   std::mt19937 rng(20261213);
   const auto specs = test::jacobian_specs<Bike>();
   const std::vector<double> p(sim.parameters().data(), sim.parameters().data() + Bike::kNp);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   double worst = 0;
   for (int k = 0; k < 12; ++k) {
-    const BikeSim::State x = random_loaded_state(rng, sim);
+    const BikeSys::State x = random_loaded_state(rng, sim);
     std::vector<double> a(Bike::kNu), in(Bike::kNinputs);
     for (double& v : a) v = 5 * U(rng);
     for (double& v : in) v = 20 * U(rng);
@@ -131,7 +132,7 @@ TEST(BicycleJacobians, MatchCentralDifferencesAtRandomValidStates) {
 }
 
 TEST(BicycleMassMatrix, SymmetricPositiveDefiniteOverRandomStates) {
-  BikeSim sim(default_params());
+  BikeSys sim(default_params());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const auto& p = sim.parameters();
@@ -149,7 +150,7 @@ TEST(BicycleMassMatrix, SymmetricPositiveDefiniteOverRandomStates) {
 }
 
 TEST(BicycleSteadyState, ResidualAtRoundOffAndSymmetricLinearisation) {
-  BikeSim sim(default_params());
+  BikeSys sim(default_params());
   for (double v : {0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0}) {
     const SteadyState s = upright_steady_state(sim, v);
     EXPECT_LT(s.residual, 1e-12) << "v = " << v;
@@ -163,7 +164,7 @@ TEST(BicycleSteadyState, ResidualAtRoundOffAndSymmetricLinearisation) {
 }
 
 // Largest error of the four bicycle eigenvalues against the benchmark's Table 2.
-double benchmark_eigen_error(BikeSim& sim) {
+double benchmark_eigen_error(BikeSys& sim) {
   const CsvTable ref = read_csv(BIKEDYN_DATA_DIR "/reference/meijaard2007_eigenvalues.csv");
   double err = 0;
   for (std::size_t k = 0; k < ref.columns[0].size(); ++k) {
@@ -184,7 +185,7 @@ TEST(BicycleStiffLimit, ConvergesToTheNoSlipBenchmark) {
   std::vector<double> eig_err, vw_err, vc_err;
   const std::vector<double> scales{1e2, 1e3, 1e4, 1e5, 1e6};
   for (double s : scales) {
-    BikeSim sim(bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), stiffened(default_tyres(), s)));
+    BikeSys sim(bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), stiffened(default_tyres(), s)));
     eig_err.push_back(benchmark_eigen_error(sim));
     const CharacteristicSpeeds cs = characteristic_speeds(sim, 3.5, 7.0, 0.5);
     vw_err.push_back(std::fabs(cs.weave - vw_ref));
@@ -216,7 +217,7 @@ TEST(BicycleEnergy, NeverIncreasesWhileCoasting) {
   so.rtol = 1e-11;
   so.atol = 1e-12;
   BikeSim sim(bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), t), so);
-  const SteadyState s = upright_steady_state(sim, 5.0);
+  const SteadyState s = upright_steady_state(sim.system(), 5.0);
   BikeSim::State x = s.x;
   x[Info::state("wx")] = 0.5;
   x[Info::state("delta_rate")] = 1.0;
@@ -238,7 +239,7 @@ TEST(BicycleResponse, SmallPulseAgreesWithTheLinearisedModel) {
   sc.t_end = 6.0;
   const auto run = run_scenario(sim, sc);
   ASSERT_TRUE(run.result.ok()) << run.result.message;
-  const LinearModel lm = linearize_upright(sim, run.start);
+  const LinearModel lm = linearize_upright(sim.system(), run.start);
   const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, run.result.t);
   double peak_roll = 0, peak_rate = 0, err_roll = 0, err_rate = 0;
   for (std::size_t k = 0; k < run.result.samples(); ++k) {
@@ -275,13 +276,13 @@ TEST(BicycleResponse, AFallStopsTheRunCleanlyAndKeepsItsResult) {
 }
 
 TEST(BicycleKernels, FiniteAtRestUprightAndAtZeroSteer) {
-  BikeSim sim(default_params());
-  BikeSim::State x;
+  BikeSys sim(default_params());
+  BikeSys::State x;
   x.setZero();
   x[Info::state("qw")] = 1.0;
   x[Info::state("z")] = sim.parameters()[Info::p("rR")] - 0.005;
-  BikeSim::State xd;
-  BikeSim::Jacobian J;
+  BikeSys::State xd;
+  BikeSys::Jacobian J;
   ASSERT_EQ(sim.rhs(0, x.data(), xd.data()), 0) << sim.last_error();
   ASSERT_EQ(sim.jacobian(0, x.data(), J.data()), 0) << sim.last_error();
   EXPECT_TRUE(xd.allFinite());
@@ -293,7 +294,7 @@ TEST(BicycleKernels, FiniteAtRestUprightAndAtZeroSteer) {
 
 TEST(BicycleParametersFile, TheCrescendoHasWeaveAndCapsizeSpeeds) {
   const BicycleParameters b = read_bicycle_parameters(BIKEDYN_DATA_DIR "/bicycles/CrescendoBenchmark.txt");
-  BikeSim sim(bicycle_model_parameters<Bike>(b, default_tyres()));
+  BikeSys sim(bicycle_model_parameters<Bike>(b, default_tyres()));
   const CharacteristicSpeeds cs = characteristic_speeds(sim, 1.0, 10.0, 0.5);
   EXPECT_TRUE(std::isfinite(cs.weave));
   EXPECT_GT(cs.weave, 1.0);
@@ -306,7 +307,7 @@ TEST(BicycleIdentification, FittedExponentialsRecoverTheLinearisedEigenvalues) {
   for (double v : {3.0, 5.0, 6.0, 8.0}) {
     const IdentifiedModes id = identify_from_pulse(sim, v);
     ASSERT_TRUE(id.fit.ok) << id.fit.message;
-    const BicycleEigen e = bicycle_eigen(sim, v);
+    const BicycleEigen e = bicycle_eigen(sim.system(), v);
     const std::complex<double> lin(e.weave[0].real(), std::fabs(e.weave[0].imag()));
     std::printf("v = %.1f: weave identified %.6f%+.6fi, linearised %.6f%+.6fi\n", v, id.weave.real(), id.weave.imag(),
                 lin.real(), lin.imag());
@@ -324,7 +325,7 @@ TEST(BicycleIdentification, FittedExponentialsRecoverTheLinearisedEigenvalues) {
 // stepping at h with the inputs held per step.
 std::pair<double, double> realtime_errors(const BikeSim::Params& p, const ScenarioRun<Bike>& ref,
                                           const BicycleScenario& sc, double h) {
-  RealTimeStepper<Bike> rt(p);
+  RealTimeStepper<BikeSys> rt(p);
   EXPECT_TRUE(rt.reset(ref.start.x));
   const int iroll = Info::output("roll"), isr = Info::output("steer_rate");
   Eigen::Matrix<double, Bike::kNoutputs, 1> y;
@@ -378,9 +379,9 @@ TEST(BicycleResponse, AFailingRunKeepsItsSamplesAndSaysWhereAndWhy) {
   // A controller that goes wrong at t = 1 s: the steer torque becomes NaN. The kernels
   // report the non-finite outputs, CVODE gives up, and the run keeps what it computed.
   BikeSim sim(default_params());
-  const SteadyState s = upright_steady_state(sim, 5.0);
+  const SteadyState s = upright_steady_state(sim.system(), 5.0);
   const int it = Info::input("T_steer");
-  sim.set_inputs([it](double t, const double*, double* in) { in[it] = t < 1.0 ? 0.1 : std::nan(""); });
+  sim.system().set_inputs([it](double t, const double*, double* in) { in[it] = t < 1.0 ? 0.1 : std::nan(""); });
   const SimulationResult r = sim.run(s.x, 0.0, 3.0, 0.01);
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.stop, StopKind::kSolverFailure);

@@ -6,7 +6,7 @@
 #include "support/wheel_models.hpp"
 #include "support/wheel_states.hpp"
 
-#include "simulator.hpp"
+#include "bikedyn/integrate/simulator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -115,7 +115,7 @@ TYPED_TEST_SUITE(SimulatorJacobianTest, AllWheelModels, ModelNames);
 
 TYPED_TEST(SimulatorJacobianTest, MatchesCentralDifferencesOfTheRightHandSide) {
   using Model = TypeParam;
-  using Sim = Simulator<Model>;
+  using Sim = OdeSystem<Model>;
   constexpr int nq = Model::kNq, nu = Model::kNu;
   std::mt19937_64 rng(test_seed(31));
   std::vector<std::string> rows;
@@ -132,7 +132,7 @@ TYPED_TEST(SimulatorJacobianTest, MatchesCentralDifferencesOfTheRightHandSide) {
       for (int i = 0; i < Model::kNz; ++i) s[nq + nu + i] = x.z[i];
       return s;
     };
-    const JacobianSpec spec{std::string(Model::kName) + " Simulator::jacobian", "Simulator::rhs", rows,
+    const JacobianSpec spec{std::string(Model::kName) + " OdeSystem::jacobian", "OdeSystem::rhs", rows,
                             columns_of<Model>({Block::kQ, Block::kU, Block::kZ}),
                             [sim, full](const KernelPoint& x, double* o) { return sim->rhs(x.t, full(x).data(), o); },
                             [sim, full](const KernelPoint& x, double* o) { return sim->jacobian(x.t, full(x).data(), o); }};
@@ -143,7 +143,7 @@ TYPED_TEST(SimulatorJacobianTest, MatchesCentralDifferencesOfTheRightHandSide) {
     EXPECT_EQ(c.status, 0);
     if (!c.bad.empty() && reported++ < 10) ADD_FAILURE() << spec.kernel << " at state " << k << ":\n" << c.report();
   }
-  std::printf("  %s Simulator::jacobian: worst |err|/tol %.3g\n", Model::kName, worst);
+  std::printf("  %s OdeSystem::jacobian: worst |err|/tol %.3g\n", Model::kName, worst);
 }
 
 // The checker itself: an error of 1e-4 relative injected into any sizeable entry (above

@@ -1,7 +1,7 @@
 // Parameter files: good inputs (the reference BicycleParameters files in runtime/data/bicycles)
 // read correctly, and bad inputs fail with a message that names the file and the field.
-#include "bicycle_parameters.hpp"
-#include "parameters.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
+#include "bikedyn/io/parameters.hpp"
 
 #include <gtest/gtest.h>
 

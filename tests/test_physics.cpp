@@ -6,8 +6,8 @@
 #include "support/wheel_models.hpp"
 #include "support/wheel_states.hpp"
 
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -115,7 +115,7 @@ EulerDiscRun<Model> step_euler_disc(double rtol, double t_end) {
   const int ie = ModelInfo<Model>::output("energy");
   const int k = Model::kQuaternions[0];
   double y[Model::kNoutputs];
-  EXPECT_EQ(sim.outputs(0.0, sim.state(), y), 0);
+  EXPECT_EQ(sim.system().outputs(0.0, sim.state(), y), 0);
   EulerDiscRun<Model> r;
   r.e0 = y[ie];
   double lowest = r.e0;
@@ -123,11 +123,11 @@ EulerDiscRun<Model> step_euler_disc(double rtol, double t_end) {
     const int flag = sim.step(t_end);
     if (flag < 0) {
       ADD_FAILURE() << Model::kName << ": CVODE failed with flag " << flag << " at t = " << sim.time() << ": "
-                    << sim.last_error();
+                    << sim.system().last_error();
       break;
     }
     ++r.steps;
-    EXPECT_EQ(sim.outputs(sim.time(), sim.state(), y), 0);
+    EXPECT_EQ(sim.system().outputs(sim.time(), sim.state(), y), 0);
     r.worst_rise = std::max(r.worst_rise, y[ie] - lowest);
     lowest = std::min(lowest, y[ie]);
     const double* x = sim.state();
@@ -165,7 +165,7 @@ TYPED_TEST(VariantTest, EnergyNeverIncreasesOverEulerDiscRuns) {
 }
 
 // The quaternion stays on the unit sphere: to rounding at every internal step (CVODE's
-// projection, SolverOptions::project_quaternions), and to 1e-9 at the sampled outputs of
+// projection, SolverOptions::project), and to 1e-9 at the sampled outputs of
 // run(), which CVODE interpolates between projected steps (the interpolant leaves the
 // sphere by ~(h omega)^3 per step, ~1e-10 here).
 TYPED_TEST(VariantTest, QuaternionNormHeldOverEulerDiscRun) {

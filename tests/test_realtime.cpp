@@ -1,13 +1,13 @@
 // The real-time stepper allocates nothing and throws nothing once constructed: a 1 kHz
 // loop of the tyred bicycle, with inputs changing every step, counted by the interposed
 // allocator.
-#include "bicycle.hpp"
-#include "realtime_stepper.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle.hpp"
+#include "bikedyn/integrate/realtime_stepper.hpp"
 #include "support/allocation_counter.hpp"
 
 #include "bicycle_relax.hpp"
 #include "wheel_vcx.hpp"
-#include "wheel.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,9 +16,9 @@ using namespace bikedyn;
 TEST(RealTimeStepper, TheTyredBicycleLoopAllocatesNothing) {
   using Bike = models::BicycleRelax;
   const auto p = bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), default_tyres());
-  Simulator<Bike> setup(p);
+  OdeSystem<Bike> setup(p);
   const SteadyState s = upright_steady_state(setup, 5.0);
-  RealTimeStepper<Bike> rt(p);
+  RealTimeStepper<OdeSystem<Bike>> rt(p);
   ASSERT_TRUE(rt.reset(s.x));
   double in[Bike::kNinputs] = {0, 0, 0};
   int status = 0;
@@ -34,8 +34,8 @@ TEST(RealTimeStepper, TheTyredBicycleLoopAllocatesNothing) {
 
 TEST(RealTimeStepper, TheWheelLoopAllocatesNothingAndKeepsTheQuaternionUnit) {
   using Wheel = models::WheelVcx;
-  const Simulator<Wheel>::Params p = Eigen::Map<const Simulator<Wheel>::Params>(Wheel::p_defaults());
-  RealTimeStepper<Wheel> rt(p);
+  const OdeSystem<Wheel>::Params p = Eigen::Map<const OdeSystem<Wheel>::Params>(Wheel::p_defaults());
+  RealTimeStepper<OdeSystem<Wheel>> rt(p);
   ASSERT_TRUE(rt.reset(rolling_wheel_state<Wheel>(p, RollingWheelStart{})));
   int status = 0;
   const auto counts = test::count_allocations([&] {

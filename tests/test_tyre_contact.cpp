@@ -1,8 +1,8 @@
 // A wheel in the air feels no tyre force, and its relaxed slips only decay: the tyre model
 // needs contact for every force component (tyre.hpp), not only the normal load.
-#include "model_info.hpp"
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/core/model_info.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include "wheel_relax.hpp"
 #include "wheel_vax.hpp"
@@ -19,7 +19,7 @@ TYPED_TEST_SUITE(AirborneWheel, WheelModels);
 
 TYPED_TEST(AirborneWheel, FeelsGravityOnly) {
   using Model = TypeParam;
-  using Sim = Simulator<Model>;
+  using Sim = OdeSystem<Model>;
   using Info = ModelInfo<Model>;
   const typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
   Sim sim(p);

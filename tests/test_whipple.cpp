@@ -3,9 +3,9 @@
 // closed-form matrices (Appendix A) for other bicycles, the generated kernels against
 // finite differences and against each other, no NaN at the singular points, and the
 // symbolic linearisation against a numerical one of the emitted nonlinear equations.
-#include "benchmark_linear.hpp"
-#include "bicycle_parameters.hpp"
-#include "whipple_bicycle.hpp"
+#include "bikedyn/vehicles/whipple/benchmark_linear.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
+#include "bikedyn/vehicles/whipple/whipple_bicycle.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,7 +18,7 @@ namespace bikedyn {
 namespace {
 
 using Model = WhippleModel;
-using Sim = WhippleSimulator;
+using Sim = WhippleSystem;
 using Info = ModelInfo<Model>;
 
 // ---- The reference ---------------------------------------------------------------------

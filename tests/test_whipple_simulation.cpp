@@ -4,7 +4,7 @@
 // linearised equations at small amplitude, and the step loop allocates nothing.
 #include "support/allocation_counter.hpp"
 
-#include "whipple_bicycle.hpp"
+#include "bikedyn/vehicles/whipple/whipple_bicycle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ using Model = WhippleModel;
 using Sim = WhippleSimulator;
 using Info = ModelInfo<Model>;
 
-Sim::Params defaults() { return Eigen::Map<const Sim::Params>(Model::p_defaults()); }
+WhippleSystem::Params defaults() { return Eigen::Map<const WhippleSystem::Params>(Model::p_defaults()); }
 
 struct Figure4Run {
   SimulationResult r;
@@ -28,16 +28,16 @@ struct Figure4Run {
 };
 
 Figure4Run figure4(double roll_rate, double rtol = 1e-10, double atol = 1e-12, bool adams = true) {
-  const Sim::Params p = defaults();
-  ConstrainedSolverOptions o;
+  const WhippleSystem::Params p = defaults();
+  SolverOptions o = whipple_solver_options();
   o.rtol = rtol;
   o.atol = atol;
-  o.adams = adams;
+  if (!adams) o.method = SolverOptions::Method::kBdf;
   Sim sim(p, o);
   WhippleStart s;
   s.speed = 4.6;
   s.roll_rate = roll_rate;
-  const auto x0 = whipple_start_state(sim, s);
+  const auto x0 = whipple_start_state(sim.system(), s);
   Figure4Run run;
   run.r = sim.run(x0, 0.0, 5.0, 0.01);
   const SimulationResult& r = run.r;
@@ -111,26 +111,26 @@ TEST(WhippleSimulation, AgreesWithTheLinearisedEquationsAtSmallAmplitude) {
 }
 
 TEST(WhippleSimulation, FallsOverBelowTheWeaveSpeedAndStops) {
-  const Sim::Params p = defaults();
-  Sim sim(p);
+  const WhippleSystem::Params p = defaults();
+  Sim sim(p, whipple_solver_options());
   sim.add_stop({"roll", 1.0, +1, "fell right"});
   sim.add_stop({"roll", -1.0, -1, "fell left"});
   WhippleStart s;
   s.speed = 2.0;  // unstable weave
   s.roll_rate = 0.1;
-  const auto r = sim.run(whipple_start_state(sim, s), 0.0, 20.0, 0.01);
+  const auto r = sim.run(whipple_start_state(sim.system(), s), 0.0, 20.0, 0.01);
   ASSERT_EQ(r.stop, StopKind::kCondition) << r.message;
   EXPECT_NEAR(std::fabs(r.state(r.samples() - 1, Info::state("roll"))), 1.0, 1e-6);
   for (std::size_t k = 0; k < r.samples(); ++k) EXPECT_LT(r.output(k, Model::kNoutputs), 1e-10);
 }
 
 TEST(WhippleSimulation, RhsAndStepsAllocateNothing) {
-  const Sim::Params p = defaults();
-  Sim sim(p);
-  const auto x0 = whipple_start_state(sim, WhippleStart{});
+  const WhippleSystem::Params p = defaults();
+  Sim sim(p, whipple_solver_options());
+  const auto x0 = whipple_start_state(sim.system(), WhippleStart{});
   Sim::State xd;
   const auto c1 = test::count_allocations([&] {
-    for (int i = 0; i < 10; ++i) sim.rhs(0.0, x0.data(), xd.data());
+    for (int i = 0; i < 10; ++i) sim.system().rhs(0.0, x0.data(), xd.data());
   });
   EXPECT_EQ(c1.allocations(), 0) << test::allocation_sites();
   sim.prepare(x0, 0.0, 5.0);

@@ -21,6 +21,85 @@ struct WheelVcxBaked {
   static constexpr int kNquaternions = 1;
   static constexpr std::array<int, 1> kQuaternions{ { 3,  } };
 
+  // Indices by name, checked by the compiler: Q:: coordinates, U:: speeds, Z:: extra states,
+  // In:: inputs, P:: parameters, Out:: outputs, and X:: the full state x = [q, u, z].
+  struct Q {
+    static constexpr int x = 0;
+    static constexpr int y = 1;
+    static constexpr int z = 2;
+    static constexpr int qw = 3;
+    static constexpr int qx = 4;
+    static constexpr int qy = 5;
+    static constexpr int qz = 6;
+  };
+  struct U {
+    static constexpr int vx = 0;
+    static constexpr int vy = 1;
+    static constexpr int vz = 2;
+    static constexpr int wx = 3;
+    static constexpr int wy = 4;
+    static constexpr int wz = 5;
+  };
+  struct Z {
+
+  };
+  struct In {
+
+  };
+  struct P {
+    static constexpr int m = 0;
+    static constexpr int Ixx = 1;
+    static constexpr int Iyy = 2;
+    static constexpr int g = 3;
+    static constexpr int r = 4;
+    static constexpr int kz = 5;
+    static constexpr int cz = 6;
+    static constexpr int Ck = 7;
+    static constexpr int Ckn = 8;
+    static constexpr int Ca = 9;
+    static constexpr int Can = 10;
+    static constexpr int Cg = 11;
+    static constexpr int eps = 12;
+  };
+  struct Out {
+    static constexpr int v_ax = 0;
+    static constexpr int v_cx = 1;
+    static constexpr int r_dot_el = 2;
+    static constexpr int r_dot_el_eq17 = 3;
+    static constexpr int v_sx = 4;
+    static constexpr int v_sy = 5;
+    static constexpr int kappa = 6;
+    static constexpr int alpha = 7;
+    static constexpr int Fx = 8;
+    static constexpr int Fy = 9;
+    static constexpr int Fz = 10;
+    static constexpr int height = 11;
+    static constexpr int sin_theta = 12;
+    static constexpr int camber = 13;
+    static constexpr int spin = 14;
+    static constexpr int x_contact = 15;
+    static constexpr int y_contact = 16;
+    static constexpr int kinetic_energy = 17;
+    static constexpr int potential_energy = 18;
+    static constexpr int spring_energy = 19;
+    static constexpr int energy = 20;
+  };
+  struct X {
+    static constexpr int x = 0;
+    static constexpr int y = 1;
+    static constexpr int z = 2;
+    static constexpr int qw = 3;
+    static constexpr int qx = 4;
+    static constexpr int qy = 5;
+    static constexpr int qz = 6;
+    static constexpr int vx = 7;
+    static constexpr int vy = 8;
+    static constexpr int vz = 9;
+    static constexpr int wx = 10;
+    static constexpr int wy = 11;
+    static constexpr int wz = 12;
+  };
+
   static int mass_matrix(double t, const double* q, const double* u, const double* z,
       const double* inputs, const double* p, double* mass_matrix) {
     return wheel_vcx_baked_mass_matrix(t, q, u, z, inputs, p, mass_matrix);

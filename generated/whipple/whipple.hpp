@@ -20,6 +20,86 @@ struct Whipple {
   static constexpr int kNoutputs = 6;
   static constexpr int kNquaternions = 0;
   static constexpr std::array<int, 0> kQuaternions{ {  } };
+
+  // Indices by name, checked by the compiler: Q:: coordinates, U:: speeds, Z:: extra states,
+  // In:: inputs, P:: parameters, Out:: outputs, and X:: the full state x = [q, u, z].
+  struct Q {
+    static constexpr int x = 0;
+    static constexpr int y = 1;
+    static constexpr int yaw = 2;
+    static constexpr int roll = 3;
+    static constexpr int pitch = 4;
+    static constexpr int rear_wheel = 5;
+    static constexpr int steer = 6;
+    static constexpr int front_wheel = 7;
+  };
+  struct U {
+    static constexpr int roll_rate = 0;
+    static constexpr int rear_wheel_rate = 1;
+    static constexpr int steer_rate = 2;
+    static constexpr int yaw_rate = 3;
+    static constexpr int pitch_rate = 4;
+    static constexpr int front_wheel_rate = 5;
+  };
+  struct Z {
+
+  };
+  struct In {
+    static constexpr int roll_torque = 0;
+    static constexpr int steer_torque = 1;
+  };
+  struct P {
+    static constexpr int w = 0;
+    static constexpr int c = 1;
+    static constexpr int lambda = 2;
+    static constexpr int g = 3;
+    static constexpr int rR = 4;
+    static constexpr int mR = 5;
+    static constexpr int IRxx = 6;
+    static constexpr int IRyy = 7;
+    static constexpr int xB = 8;
+    static constexpr int zB = 9;
+    static constexpr int mB = 10;
+    static constexpr int IBxx = 11;
+    static constexpr int IByy = 12;
+    static constexpr int IBzz = 13;
+    static constexpr int IBxz = 14;
+    static constexpr int xH = 15;
+    static constexpr int zH = 16;
+    static constexpr int mH = 17;
+    static constexpr int IHxx = 18;
+    static constexpr int IHyy = 19;
+    static constexpr int IHzz = 20;
+    static constexpr int IHxz = 21;
+    static constexpr int rF = 22;
+    static constexpr int mF = 23;
+    static constexpr int IFxx = 24;
+    static constexpr int IFyy = 25;
+  };
+  struct Out {
+    static constexpr int forward_speed = 0;
+    static constexpr int front_contact_x = 1;
+    static constexpr int front_contact_y = 2;
+    static constexpr int kinetic_energy = 3;
+    static constexpr int potential_energy = 4;
+    static constexpr int energy = 5;
+  };
+  struct X {
+    static constexpr int x = 0;
+    static constexpr int y = 1;
+    static constexpr int yaw = 2;
+    static constexpr int roll = 3;
+    static constexpr int pitch = 4;
+    static constexpr int rear_wheel = 5;
+    static constexpr int steer = 6;
+    static constexpr int front_wheel = 7;
+    static constexpr int roll_rate = 8;
+    static constexpr int rear_wheel_rate = 9;
+    static constexpr int steer_rate = 10;
+    static constexpr int yaw_rate = 11;
+    static constexpr int pitch_rate = 12;
+    static constexpr int front_wheel_rate = 13;
+  };
   // Kinematic constraints: the last kNuDependent speeds are fixed by A(q) u = 0; holonomic
   // constraint i fixes coordinate kDependentCoordinates[i].
   static constexpr int kNuIndependent = 3;

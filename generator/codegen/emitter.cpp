@@ -92,14 +92,15 @@ struct TableKind {
   const char* title;
   SymbolKind symbols;  // kAuxiliary marks the outputs table
   bool defaults;
+  const char* index_struct;  // the C++ view's compile-time index struct (Q::qw, P::rR, ...)
 };
 const TableKind kTables[] = {
-    {"q", "Q", "Coordinates q", SymbolKind::kCoordinate, true},
-    {"u", "U", "Speeds u", SymbolKind::kSpeed, true},
-    {"z", "Z", "Extra states z", SymbolKind::kState, true},
-    {"inputs", "INPUT", "Inputs", SymbolKind::kInput, true},
-    {"p", "P", "Parameters p", SymbolKind::kParameter, true},
-    {"outputs", "OUTPUT", "Outputs y", SymbolKind::kAuxiliary, false},
+    {"q", "Q", "Coordinates q", SymbolKind::kCoordinate, true, "Q"},
+    {"u", "U", "Speeds u", SymbolKind::kSpeed, true, "U"},
+    {"z", "Z", "Extra states z", SymbolKind::kState, true, "Z"},
+    {"inputs", "INPUT", "Inputs", SymbolKind::kInput, true, "In"},
+    {"p", "P", "Parameters p", SymbolKind::kParameter, true, "P"},
+    {"outputs", "OUTPUT", "Outputs y", SymbolKind::kAuxiliary, false, "Out"},
 };
 
 }  // namespace
@@ -204,6 +205,7 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     }
     t.set("entries", entries);
     t.set("count", std::to_string(index));
+    t.set("index_struct", tk.index_struct);
     tables << t;
     data k;
     k.set("kind", tk.kind);
@@ -211,6 +213,19 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     if (tk.defaults) default_kinds << k;
   }
   common.set("tables", tables);
+  // The full state x = [q, u, z], for the C++ view's X:: indices.
+  data state_entries = list();
+  {
+    int index = 0;
+    for (SymbolKind kind : {SymbolKind::kCoordinate, SymbolKind::kSpeed, SymbolKind::kState})
+      for (const auto& s : r.of(kind)) {
+        data e;
+        e.set("name", s.name);
+        e.set("index", std::to_string(index++));
+        state_entries << e;
+      }
+  }
+  common.set("state_entries", state_entries);
   common.set("table_kinds", table_kinds);
   common.set("default_kinds", default_kinds);
 

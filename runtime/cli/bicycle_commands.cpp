@@ -1,11 +1,11 @@
 // bikesim simulate bicycle and bikesim eig: time responses and eigenvalues against speed
 // of the Whipple bicycle with tyres.
-#include "bicycle_identify.hpp"
-#include "bicycle_modes.hpp"
-#include "bicycle_scenarios.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_identify.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_scenarios.hpp"
 #include "commands.hpp"
 #include "common.hpp"
-#include "plot.hpp"
+#include "bikedyn/io/plot.hpp"
 
 #include "bicycle_relax.hpp"
 
@@ -17,6 +17,7 @@ namespace bikedyn::cli {
 namespace {
 
 using Bike = models::BicycleRelax;
+using BikeSystem = OdeSystem<Bike>;
 using BikeSim = Simulator<Bike>;
 
 struct BicycleSource {
@@ -33,8 +34,8 @@ struct BicycleSource {
     if (stiffness != 1.0) t = stiffened(t, stiffness);
     return t;
   }
-  BikeSim::Params parameters() const {
-    BikeSim::Params p = bicycle_model_parameters<Bike>(bicycle(), tyres());
+  BikeSystem::Params parameters() const {
+    BikeSystem::Params p = bicycle_model_parameters<Bike>(bicycle(), tyres());
     ParameterOrigins origin = apply_overrides<Bike>("", params, p.data());
     for (int i = 0; i < Bike::kNp; ++i)
       if (origin[i] == "default") origin[i] = bicycle_file.empty() ? "the benchmark or tyre defaults" : bicycle_file;
@@ -131,7 +132,7 @@ int run_simulate(const SimulateOptions& o) {
   std::cout << fmt::format("  wall time {:.3f} s for {:.3g} s simulated\n", wall, r.t_stop);
 
   // Linearised response to the same pulses, and the head-point cueing signals.
-  const LinearModel lm = linearize_upright(sim, run.start);
+  const LinearModel lm = linearize_upright(sim.system(), run.start);
   const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, r.t);
   std::vector<double> lin_roll(r.samples()), lin_steer_rate(r.samples());
   for (std::size_t k = 0; k < r.samples(); ++k) {
@@ -142,22 +143,23 @@ int run_simulate(const SimulateOptions& o) {
   {
     std::vector<std::pair<int, InputPulse>> pulses;
     for (const auto& p : sc.pulses) pulses.push_back({ModelInfo<Bike>::input(p.input), p});
-    Eigen::Matrix<double, BikeSim::kN, 1> xd;
+    Eigen::Matrix<double, BikeSystem::kN, 1> xd;
+    BikeSystem& sys = sim.system();
     Eigen::Matrix<double, 12, 1> h;
     double in[Bike::kNinputs];
-    sim.set_inputs([&in](double, const double*, double* w) {
+    sys.set_inputs([&in](double, const double*, double* w) {
       for (int j = 0; j < Bike::kNinputs; ++j) w[j] = in[j];
     });
     for (std::size_t k = 0; k < r.samples(); ++k) {
       const double* x = &r.x[k * r.n_state];
       for (double& v : in) v = 0;
       for (const auto& [i, p] : pulses) in[i] += p.at(r.t[k]);
-      sim.rhs(r.t[k], x, xd.data());
-      Bike::head_motion(r.t[k], x, x + Bike::kNq, x + Bike::kNq + Bike::kNu, in, sim.parameters().data(),
+      sys.rhs(r.t[k], x, xd.data());
+      Bike::head_motion(r.t[k], x, x + Bike::kNq, x + Bike::kNq + Bike::kNu, in, sys.parameters().data(),
                         xd.data() + Bike::kNq, h.data());
       for (int j = 0; j < 12; ++j) head[j][k] = h[j];
     }
-    sim.set_inputs(nullptr);
+    sys.set_inputs(nullptr);
   }
 
   const std::string dir = ensure_dir(o.out);
@@ -220,7 +222,7 @@ int run_eig(const EigOptions& o) {
     throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
   if (o.model == "no-slip")
     return run_no_slip_eig({o.src.bicycle_file, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
-  BikeSim sim(o.src.parameters());
+  BikeSystem sim(o.src.parameters());
   std::cout << fmt::format("Eigenvalues of the bicycle with tyres ({}, tyres: {}{}), {} to {} m/s\n",
                            o.src.bicycle_name(), o.src.tyres().source,
                            o.src.stiffness != 1.0 ? fmt::format(", stiffness x{}", o.src.stiffness) : "", o.v_min,
@@ -353,20 +355,20 @@ struct SteadyOptions {
 };
 
 int run_steady(const SteadyOptions& o) {
-  BikeSim sim(o.src.parameters());
-  const SteadyState s = upright_steady_state(sim, o.speed);
+  BikeSystem sys(o.src.parameters());
+  const SteadyState s = upright_steady_state(sys, o.speed);
   std::cout << fmt::format("Upright straight running of the bicycle with tyres ({}) at {} m/s\n", o.src.bicycle_name(),
                            o.speed);
   std::cout << fmt::format("  Gauss-Newton on the generated kernels: {} iterations, residual max|x'| = {:.3e} "
                            "(round-off floor {:.3e})\n",
                            s.iterations, s.residual, s.floor);
   Eigen::Matrix<double, Bike::kNoutputs, 1> y;
-  sim.outputs(0, s.x.data(), y.data());
+  sys.outputs(0, s.x.data(), y.data());
   std::cout << fmt::format("  pitch {:.6e} rad (nose up), loads rear {:.3f} N, front {:.3f} N\n", s.pitch,
-                           y[ModelInfo<Bike>::output("FzR")], y[ModelInfo<Bike>::output("FzF")]);
+                           y[Bike::Out::FzR], y[Bike::Out::FzF]);
   std::cout << "  state (x = [q, u, z], the initial state for the generated kernels):\n";
   const auto names = ModelInfo<Bike>::state_names();
-  for (int i = 0; i < BikeSim::kN; ++i) {
+  for (int i = 0; i < BikeSystem::kN; ++i) {
     const char* unit = i < Bike::kNq ? Bike::q_units()[i]
                        : i < Bike::kNq + Bike::kNu ? Bike::u_units()[i - Bike::kNq]
                                                    : Bike::z_units()[i - Bike::kNq - Bike::kNu];
@@ -396,7 +398,7 @@ int run_identify(const IdentifyCommand& o) {
   std::vector<double> v, wr, wi, cv, cr, lv, lwr, lwi, lc;
   for (double s = o.v_min; s <= o.v_max + 1e-9; s += o.dv) {
     const IdentifiedModes id = identify_from_pulse(sim, s, o.id);
-    const BicycleEigen e = bicycle_eigen(sim, s);
+    const BicycleEigen e = bicycle_eigen(sim.system(), s);
     if (!id.fit.ok) {
       std::cout << fmt::format("  {:5.2f} not identified: {}\n", s, id.fit.message);
       continue;
@@ -414,7 +416,7 @@ int run_identify(const IdentifyCommand& o) {
     }
   }
   for (double s = std::max(o.v_min, 0.1); s <= o.v_max + 1e-9; s += 0.05) {
-    const BicycleEigen e = bicycle_eigen(sim, s);
+    const BicycleEigen e = bicycle_eigen(sim.system(), s);
     lv.push_back(s);
     lwr.push_back(e.weave_real());
     lwi.push_back(std::fabs(e.weave[0].imag()));

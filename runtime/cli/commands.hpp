@@ -1,7 +1,7 @@
 // Registration of the bikesim sub-commands (one file per family of commands).
 #pragma once
 
-#include "plot.hpp"
+#include "bikedyn/io/plot.hpp"
 
 #include <CLI/CLI.hpp>
 

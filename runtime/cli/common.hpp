@@ -1,10 +1,10 @@
 // Shared pieces of the bikesim commands: parameter overrides, summaries, result files.
 #pragma once
 
-#include "csv.hpp"
-#include "model_info.hpp"
-#include "parameters.hpp"
-#include "simulator.hpp"
+#include "bikedyn/io/csv.hpp"
+#include "bikedyn/core/model_info.hpp"
+#include "bikedyn/io/parameters.hpp"
+#include "bikedyn/integrate/simulator.hpp"
 
 #include <fmt/format.h>
 

@@ -2,8 +2,8 @@
 // spin like a coin on a table (the wheel paper's Figure 4 case).
 #include "commands.hpp"
 #include "common.hpp"
-#include "plot.hpp"
-#include "wheel.hpp"
+#include "bikedyn/io/plot.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include "wheel_relax.hpp"
 #include "wheel_vax.hpp"
@@ -61,7 +61,10 @@ int run_euler_disc(const EulerDiscOptions& o) {
   so.rtol = o.rtol;
   so.atol = o.atol;
   so.analytic_jacobian = !o.fd_jacobian;
-  so.stiff = !o.nonstiff;
+  if (o.nonstiff) {
+    so.method = SolverOptions::Method::kAdams;
+    so.iteration = SolverOptions::Iteration::kFixedPoint;
+  }
   Sim sim(p, so);
   sim.add_stop({"sin_theta", o.flat, -1, "the wheel lies nearly flat"});
   for (const auto& s : o.stops) sim.add_stop(parse_stop<Model>(s));

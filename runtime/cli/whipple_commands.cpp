@@ -2,9 +2,9 @@
 // the benchmark (Meijaard et al. 2007) rolling without slip.
 #include "commands.hpp"
 #include "common.hpp"
-#include "eigen_plot.hpp"
-#include "plot.hpp"
-#include "whipple_bicycle.hpp"
+#include "bikedyn/io/eigen_plot.hpp"
+#include "bikedyn/io/plot.hpp"
+#include "bikedyn/vehicles/whipple/whipple_bicycle.hpp"
 
 #include <chrono>
 #include <map>
@@ -86,11 +86,11 @@ struct SimulateWhippleOptions {
 
 int run_simulate_whipple(const SimulateWhippleOptions& o) {
   const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
-  const WhippleSimulator::Params p = whipple_parameters(bicycle);
-  ConstrainedSolverOptions so;
+  const WhippleSystem::Params p = whipple_parameters(bicycle);
+  SolverOptions so = whipple_solver_options();
   so.rtol = o.rtol;
   so.atol = o.atol;
-  so.adams = !o.bdf;
+  if (o.bdf) so.method = SolverOptions::Method::kBdf;
   WhippleSimulator sim(p, so);
   const double lim = o.max_roll_deg * M_PI / 180.0;
   sim.add_stop({"roll", lim, +1, "the bicycle fell over to the right"});
@@ -98,17 +98,16 @@ int run_simulate_whipple(const SimulateWhippleOptions& o) {
   const double slim = o.max_steer_deg * M_PI / 180.0;
   sim.add_stop({"steer", slim, +1, "the handlebar turned past the steer limit to the right"});
   sim.add_stop({"steer", -slim, -1, "the handlebar turned past the steer limit to the left"});
-  WhippleSimulator::Coordinates q0;
-  WhippleSimulator::Speeds u0;
-  const auto x0 = whipple_start_state(sim, o.start, &q0, &u0);
-  using Info = ModelInfo<WhippleModel>;
+  WhippleSystem::Coordinates q0;
+  WhippleSystem::Speeds u0;
+  const auto x0 = whipple_start_state(sim.system(), o.start, &q0, &u0);
 
   std::cout << fmt::format("No-slip Whipple bicycle ({}), {} m/s, roll {} rad, steer {} rad, roll rate {} rad/s, "
                            "steer rate {} rad/s, {} s\n",
                            bicycle_name(o.bicycle_file), o.start.speed, o.start.roll, o.start.steer,
                            o.start.roll_rate, o.start.steer_rate, o.t_end);
   std::cout << fmt::format("  start: pitch {:.3e} rad from the holonomic constraint; {} with rtol {:g}, atol {:g}\n",
-                           q0[Info::q("pitch")], o.bdf ? "CVODE BDF" : "CVODE Adams", o.rtol, o.atol);
+                           q0[WhippleModel::Q::pitch], o.bdf ? "CVODE BDF" : "CVODE Adams", o.rtol, o.atol);
   const auto t0 = std::chrono::steady_clock::now();
   const SimulationResult r = sim.run(x0, 0.0, o.t_end, o.dt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -130,8 +129,8 @@ int run_simulate_whipple(const SimulateWhippleOptions& o) {
   const BenchmarkMatrices bm = whipple_benchmark_matrices(p);
   const Eigen::Vector4d xl0(o.start.roll, o.start.steer, o.start.roll_rate, o.start.steer_rate);
   std::vector<std::vector<double>> lin(4, std::vector<double>(r.samples()));
-  const int iq[4] = {Info::state("roll"), Info::state("steer"), WhippleModel::kNq + Info::u("roll_rate"),
-                     WhippleModel::kNq + Info::u("steer_rate")};
+  const int iq[4] = {WhippleModel::X::roll, WhippleModel::X::steer, WhippleModel::X::roll_rate,
+                     WhippleModel::X::steer_rate};
   double dev[4] = {0, 0, 0, 0}, peak[4] = {0, 0, 0, 0};
   for (std::size_t k = 0; k < r.samples(); ++k) {
     const Eigen::Vector4d xl = benchmark_response(bm, o.start.speed, xl0, r.t[k]);

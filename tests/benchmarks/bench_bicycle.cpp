@@ -2,8 +2,8 @@
 // state + exact linearisation + eigenvalues), and one right-hand side and Jacobian of the
 // integrator, each also as a ratio to the generated dynamics kernel timed in the same
 // process. Run: build/tests/benchmarks/bench_bicycle [--benchmark_min_time=0.5s]
-#include "bicycle_modes.hpp"
-#include "realtime_stepper.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
+#include "bikedyn/integrate/realtime_stepper.hpp"
 
 #include "bicycle_relax.hpp"
 
@@ -11,7 +11,7 @@
 
 using namespace bikedyn;
 using Bike = models::BicycleRelax;
-using BikeSim = Simulator<Bike>;
+using BikeSim = OdeSystem<Bike>;
 
 namespace {
 
@@ -86,7 +86,7 @@ void BM_RealTimeStep(benchmark::State& st) {
   // One 1 ms step of the fixed-step ROS2 integrator: Jacobian, 23 x 23 LU, two solves, one
   // more right-hand side. The distribution over a long run is printed by
   // bench_realtime_jitter below.
-  static RealTimeStepper<Bike> rt(sim().parameters());
+  static RealTimeStepper<OdeSystem<Bike>> rt(sim().parameters());
   rt.reset(perturbed_state());
   const double in[Bike::kNinputs] = {0, 0, 0};
   for (auto _ : st) benchmark::DoNotOptimize(rt.step(1e-3, in));

@@ -5,8 +5,8 @@
 // "sampled" also records states and outputs every millisecond, as the CLI does;
 // "fd_jacobian" replaces the generated Jacobian by CVODE's difference quotients.
 //   build/tests/benchmarks/bench_euler_disc [--benchmark_filter=...]
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include "wheel_relax.hpp"
 #include "wheel_vax.hpp"
@@ -46,7 +46,7 @@ void euler_disc(benchmark::State& st, Mode mode) {
       int flag = 0;
       do flag = sim.advance(kEnd);
       while (flag == CV_SUCCESS && sim.time() < kEnd);
-      if (flag < 0) st.SkipWithError(sim.last_error());
+      if (flag < 0) st.SkipWithError(sim.system().last_error());
       stats = sim.stats();
       t_end = sim.time();
     }

@@ -7,8 +7,8 @@
 #include "support/model_kernels.hpp"
 #include "support/wheel_states.hpp"
 
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include "wheel_relax.hpp"
 #include "wheel_vax.hpp"
@@ -101,7 +101,7 @@ class Simulators {
 
 template <class Model>
 void register_simulator() {
-  using Sim = Simulator<Model>;
+  using Sim = OdeSystem<Model>;
   auto setup = [] {
     const typename Sim::Params p = Eigen::Map<const typename Sim::Params>(Model::p_defaults());
     RollingWheelStart s;

@@ -1,8 +1,8 @@
 // Time per step of the fixed-step real-time integrator over a long run (100 s of the tyred
 // bicycle at 1 kHz with a steer-torque input changing every 0.1 s): median, 99.9th
 // percentile and maximum, so that a real-time budget can be set from the worst case.
-#include "bicycle.hpp"
-#include "realtime_stepper.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle.hpp"
+#include "bikedyn/integrate/realtime_stepper.hpp"
 
 #include "bicycle_relax.hpp"
 
@@ -16,9 +16,9 @@ using Bike = models::BicycleRelax;
 
 int main() {
   const auto p = bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), default_tyres());
-  Simulator<Bike> setup(p);
+  OdeSystem<Bike> setup(p);
   const SteadyState s = upright_steady_state(setup, 5.0);
-  RealTimeStepper<Bike> rt(p);
+  RealTimeStepper<OdeSystem<Bike>> rt(p);
   rt.reset(s.x);
   const int steps = 100000;
   std::vector<double> us(steps);

@@ -5,9 +5,9 @@
 // the steps CVODE needs with BDF + Newton (stiff) and with Adams + fixed-point iteration
 // (non-stiff), for v_cx, v_ax and relaxation; once with the default tyre and once with
 // the vertical damping lowered so that it no longer sets the stiffness by itself.
-#include "model_info.hpp"
-#include "simulator.hpp"
-#include "wheel.hpp"
+#include "bikedyn/core/model_info.hpp"
+#include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/wheel/wheel.hpp"
 
 #include "wheel_relax.hpp"
 #include "wheel_vax.hpp"
@@ -49,10 +49,10 @@ Row measure(double cz, double t_end) {
     row.t_end = r.t_stop;
     // Spectral radius of the exact Jacobian at every fifth sample.
     std::vector<double> radius;
-    typename Sim::Jacobian J;
+    typename Sim::System::Jacobian J;
     for (std::size_t k = 0; k < r.samples(); k += 5) {
-      sim.jacobian(r.t[k], &r.x[k * r.n_state], J.data());
-      Eigen::EigenSolver<typename Sim::Jacobian> es(J, false);
+      sim.system().jacobian(r.t[k], &r.x[k * r.n_state], J.data());
+      Eigen::EigenSolver<typename Sim::System::Jacobian> es(J, false);
       radius.push_back(es.eigenvalues().cwiseAbs().maxCoeff());
     }
     std::sort(radius.begin(), radius.end());
@@ -61,7 +61,8 @@ Row measure(double cz, double t_end) {
     row.p95_radius = radius[radius.size() * 95 / 100];
   }
   {
-    so.stiff = false;
+    so.method = SolverOptions::Method::kAdams;
+    so.iteration = SolverOptions::Iteration::kFixedPoint;
     Sim sim(p, so);
     sim.add_stop({"sin_theta", 0.1, -1, "flat"});
     const SimulationResult r = sim.run(x0, 0.0, row.t_end, 0.002);

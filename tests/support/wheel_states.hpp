@@ -9,7 +9,7 @@
 // moderate speeds; any lean up to 80 degrees.
 #pragma once
 
-#include "model_info.hpp"
+#include "bikedyn/core/model_info.hpp"
 
 #include <Eigen/Dense>
 

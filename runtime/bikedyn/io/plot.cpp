@@ -1,4 +1,4 @@
-#include "plot.hpp"
+#include "bikedyn/io/plot.hpp"
 
 #include <fmt/format.h>
 

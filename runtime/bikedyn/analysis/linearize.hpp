@@ -6,8 +6,7 @@
 // zero eigenvalues remain.
 #pragma once
 
-#include "model_info.hpp"
-#include "simulator.hpp"
+#include "bikedyn/core/model_info.hpp"
 
 #include <Eigen/Dense>
 
@@ -49,19 +48,21 @@ inline Eigen::Matrix<double, 4, 3> quaternion_tangent(const double* q) {
 // Linearises at (t, x) with inputs at their current values. `drop` names coordinates of
 // the reduced state to remove (e.g. "x", "y", "rot_z", "thetaR"); their rows are
 // removed and their columns must vanish.
-template <class Model>
-LinearModel linearize(Simulator<Model>& sim, double t, const typename Simulator<Model>::State& x,
+// System: an unconstrained system with an exact Jacobian (OdeSystem<Model>).
+template <class System>
+LinearModel linearize(System& sys, double t, const typename System::State& x,
                       const std::vector<std::string>& drop = {}) {
-  using Sim = Simulator<Model>;
-  constexpr int kN = Sim::kN;
-  typename Sim::Jacobian J;
-  if (sim.jacobian(t, x.data(), J.data()) != 0)
-    throw std::runtime_error(std::string("linearize: Jacobian failed: ") + sim.last_error());
+  using Model = typename System::Model;
+  static_assert(System::kExactJacobian, "linearize uses the system's exact Jacobian");
+  constexpr int kN = System::kN;
+  typename System::Jacobian J;
+  if (sys.jacobian(t, x.data(), J.data()) != 0)
+    throw std::runtime_error(std::string("linearize: Jacobian failed: ") + sys.last_error());
   Eigen::MatrixXd Bfull = Eigen::MatrixXd::Zero(kN, Model::kNinputs);
   if (Model::kNinputs > 0) {
     Eigen::Matrix<double, kN, Model::kNinputs == 0 ? 1 : Model::kNinputs> Bm;
-    if (sim.input_jacobian(t, x.data(), Bm.data()) != 0)
-      throw std::runtime_error(std::string("linearize: input Jacobian failed: ") + sim.last_error());
+    if (sys.input_jacobian(t, x.data(), Bm.data()) != 0)
+      throw std::runtime_error(std::string("linearize: input Jacobian failed: ") + sys.last_error());
     Bfull = Bm.leftCols(Model::kNinputs);
   }
 

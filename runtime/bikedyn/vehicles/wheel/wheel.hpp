@@ -3,8 +3,8 @@
 // same coordinates, speeds and parameter names.
 #pragma once
 
-#include "model_info.hpp"
-#include "simulator.hpp"
+#include "bikedyn/core/model_info.hpp"
+#include "bikedyn/core/ode_system.hpp"
 
 #include <cmath>
 
@@ -20,7 +20,7 @@ struct RollingWheelStart {
 // rolling without slip along its heading: contact point at the origin, spin about the
 // axle = speed / r, no slip velocity.
 template <class Model>
-typename Simulator<Model>::State rolling_wheel_state(const typename Simulator<Model>::Params& p,
+typename OdeSystem<Model>::State rolling_wheel_state(const typename OdeSystem<Model>::Params& p,
                                                      const RollingWheelStart& s) {
   using Info = ModelInfo<Model>;
   const double r = p[Info::p("r")], m = p[Info::p("m")], g = p[Info::p("g")], kz = p[Info::p("kz")];
@@ -35,7 +35,7 @@ typename Simulator<Model>::State rolling_wheel_state(const typename Simulator<Mo
   const double el[3] = {std::cos(psi), std::sin(psi), 0.0};
   const double er[3] = {ex[1] * el[2] - ex[2] * el[1], ex[2] * el[0] - ex[0] * el[2], ex[0] * el[1] - ex[1] * el[0]};
   const double deflection = m * g / kz;
-  typename Simulator<Model>::State x;
+  typename OdeSystem<Model>::State x;
   x.setZero();
   x[Info::state("x")] = -r * er[0];
   x[Info::state("y")] = -r * er[1];

@@ -3,11 +3,11 @@
 // parameter names (bicycle_relax).
 #pragma once
 
-#include "bicycle_parameters.hpp"
-#include "linearize.hpp"
-#include "model_info.hpp"
-#include "simulator.hpp"
-#include "tyre_data.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
+#include "bikedyn/analysis/linearize.hpp"
+#include "bikedyn/core/model_info.hpp"
+#include "bikedyn/core/ode_system.hpp"
+#include "bikedyn/io/tyre_data.hpp"
 
 #include <Eigen/Dense>
 
@@ -22,9 +22,10 @@ namespace bikedyn {
 // Fills the model's parameter vector from a bicycle and its tyres; starts from the
 // model's defaults (saddle and head points).
 template <class Model>
-typename Simulator<Model>::Params bicycle_model_parameters(const BicycleParameters& b, const BicycleTyres& t) {
+typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParameters& b, const BicycleTyres& t) {
   using Info = ModelInfo<Model>;
-  typename Simulator<Model>::Params p = Eigen::Map<const typename Simulator<Model>::Params>(Model::p_defaults());
+  using Params = typename OdeSystem<Model>::Params;
+  Params p = Eigen::Map<const Params>(Model::p_defaults());
   for (const char* n : BicycleParameters::names()) p[Info::p(n)] = b[n];
   const StaticLoads loads = static_loads(b);
   auto set_tyre = [&](const TyreData& d, const char* s, double load) {
@@ -42,10 +43,10 @@ typename Simulator<Model>::Params bicycle_model_parameters(const BicycleParamete
   set_tyre(t.rear, "R", loads.rear);
   set_tyre(t.front, "F", loads.front);
   // The saddle force acts at the rear frame's centre of mass, the head point 0.7 m above it.
-  p[Info::p("xS")] = b.xB;
-  p[Info::p("zS")] = b.zB;
-  p[Info::p("xP")] = b.xB;
-  p[Info::p("zP")] = b.zB - 0.7;
+  p[Model::P::xS] = b.xB;
+  p[Model::P::zS] = b.zB;
+  p[Model::P::xP] = b.xB;
+  p[Model::P::zP] = b.zB - 0.7;
   return p;
 }
 
@@ -77,28 +78,26 @@ struct SteadyState {
 // relaxed slips (zero without drive) by Gauss-Newton on the generated kernels and their
 // exact Jacobian. Throws if it does not converge, saying how far it got.
 template <class Model>
-SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterations = 50) {
-  using Sim = Simulator<Model>;
-  using Info = ModelInfo<Model>;
-  const auto& p = sim.parameters();
-  const double rR = p[Info::p("rR")], rF = p[Info::p("rF")];
+SteadyState upright_steady_state(OdeSystem<Model>& sys, double v, int max_iterations = 50) {
+  using Sys = OdeSystem<Model>;
+  using P = typename Model::P;
+  using X = typename Model::X;
+  const auto& p = sys.parameters();
+  const double rR = p[P::rR], rF = p[P::rF];
   const BicycleParameters b = [&] {
     BicycleParameters bp;
-    for (const char* n : BicycleParameters::names()) bp[n] = p[Info::p(n)];
+    for (const char* n : BicycleParameters::names()) bp[n] = p[ModelInfo<Model>::p(n)];
     return bp;
   }();
   const StaticLoads loads = static_loads(b);
 
   // Unknowns: z, pitch angle th (rotation about +y, nose down), omegaR, omegaF, and the
-  // relaxed longitudinal slips if the model has them. vx = v cos th, vz = v sin th keep
-  // the rear wheel centre moving horizontally at v.
-  const int iz = Info::state("z"), iqw = Info::state("qw"), iqy = Info::state("qy");
-  const int ivx = Info::state("vx"), ivz = Info::state("vz"), iwy = Info::state("wy");
-  const int ioR = Info::state("omegaR"), ioF = Info::state("omegaF");
-  std::vector<int> kappa;
-  for (const char* n : {"kappaR", "kappaF"})
-    for (int i = 0; i < Model::kNz; ++i)
-      if (std::string(Model::z_names()[i]) == n) kappa.push_back(Sim::kNq + Sim::kNu + i);
+  // relaxed longitudinal slips. vx = v cos th, vz = v sin th keep the rear wheel centre
+  // moving horizontally at v.
+  constexpr int iz = X::z, iqw = X::qw, iqy = X::qy;
+  constexpr int ivx = X::vx, ivz = X::vz, iwy = X::wy;
+  constexpr int ioR = X::omegaR, ioF = X::omegaF;
+  const std::vector<int> kappa{X::kappaR, X::kappaF};
   const int nk = static_cast<int>(kappa.size());
   const int nx = 4 + nk;
   // Residual rows: u' of vx, vz, wy, omegaR, omegaF and the kappa rates.
@@ -106,69 +105,69 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
   for (int k : kappa) rows.push_back(k);
   const int nr = static_cast<int>(rows.size());
 
-  const double kzR = p[Info::p("kzR")], kzF = p[Info::p("kzF")];
-  Eigen::VectorXd X(nx);
-  X.setZero();
-  X[0] = rR - loads.rear / kzR;
+  const double kzR = p[P::kzR], kzF = p[P::kzF];
+  Eigen::VectorXd U(nx);  // the unknowns
+  U.setZero();
+  U[0] = rR - loads.rear / kzR;
   // Pitch (nose down positive here) from the difference of the static deflections.
-  X[1] = (loads.front / kzF - loads.rear / kzR) / b.w;
-  X[2] = v / rR;
-  X[3] = v / rF;
+  U[1] = (loads.front / kzF - loads.rear / kzR) / b.w;
+  U[2] = v / rR;
+  U[3] = v / rF;
 
-  auto state_of = [&](const Eigen::VectorXd& X) {
-    typename Sim::State x;
+  auto state_of = [&](const Eigen::VectorXd& unknowns) {
+    typename Sys::State x;
     x.setZero();
-    const double th = X[1];
-    x[iz] = X[0];
+    const double th = unknowns[1];
+    x[iz] = unknowns[0];
     x[iqw] = std::cos(th / 2);
     x[iqy] = std::sin(th / 2);
     x[ivx] = v * std::cos(th);
     x[ivz] = v * std::sin(th);
-    x[ioR] = X[2];
-    x[ioF] = X[3];
-    for (int k = 0; k < nk; ++k) x[kappa[k]] = X[4 + k];
+    x[ioR] = unknowns[2];
+    x[ioF] = unknowns[3];
+    for (int k = 0; k < nk; ++k) x[kappa[k]] = unknowns[4 + k];
     return x;
   };
   // Every rate must vanish except the ignorable x', thetaR', thetaF'.
-  std::array<bool, Sim::kN> must_vanish;
+  std::array<bool, Sys::kN> must_vanish;
   must_vanish.fill(true);
-  for (const char* n : {"x", "thetaR", "thetaF"}) must_vanish[Info::state(n)] = false;
-  auto full_residual = [&](const typename Sim::State& x, typename Sim::State& xd) {
-    if (sim.rhs(0.0, x.data(), xd.data()) != 0)
-      throw std::runtime_error(std::string("steady state: right-hand side failed: ") + sim.last_error());
+  for (int i : {X::x, X::thetaR, X::thetaF}) must_vanish[i] = false;
+  auto full_residual = [&](const typename Sys::State& x, typename Sys::State& xd) {
+    if (sys.rhs(0.0, x.data(), xd.data()) != 0)
+      throw std::runtime_error(std::string("steady state: right-hand side failed: ") + sys.last_error());
     double r = 0;
-    for (int i = 0; i < Sim::kN; ++i)
+    for (int i = 0; i < Sys::kN; ++i)
       if (must_vanish[i]) r = std::max(r, std::fabs(xd[i]));
     return r;
   };
 
   SteadyState out;
-  typename Sim::State x, xd;
-  typename Sim::Jacobian J;
+  typename Sys::State x, xd;
+  typename Sys::Jacobian J;
   double res = 0, floor = 0;
   // Newton steps until they stop reducing the residual: the attainable residual is set
   // by round-off (stiff tyres: k times the spacing of doubles near z), estimated as
-  // floor = eps * sum_j |dr/dX_j| |X_j|.
+  // floor = eps * sum_j |dr/dU_j| |U_j|.
   double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_X = X;
+  Eigen::VectorXd best_U = U;
   int stalls = 0;
   for (int it = 0; it < max_iterations; ++it) {
-    x = state_of(X);
+    x = state_of(U);
     res = full_residual(x, xd);
     out.iterations = it;
     if (res < best) {
       if (res > 0.5 * best) ++stalls;
       best = res;
-      best_X = X;
+      best_U = U;
     } else {
       ++stalls;
     }
     if (stalls >= 3 || res == 0.0 || (it > 0 && res <= floor)) break;
-    if (sim.jacobian(0.0, x.data(), J.data()) != 0)
-      throw std::runtime_error(std::string("steady state: Jacobian failed: ") + sim.last_error());
-    // dx/dX (only the entries that depend on X).
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(Sim::kN, nx);
-    const double th = X[1];
+    if (sys.jacobian(0.0, x.data(), J.data()) != 0)
+      throw std::runtime_error(std::string("steady state: Jacobian failed: ") + sys.last_error());
+    // dx/dU (only the entries that depend on U).
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(Sys::kN, nx);
+    const double th = U[1];
     D(iz, 0) = 1;
     D(iqw, 1) = -0.5 * std::sin(th / 2);
     D(iqy, 1) = 0.5 * std::cos(th / 2);
@@ -186,15 +185,15 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
     }
     floor = 0;
     for (int i = 0; i < nr; ++i)
-      floor = std::max(floor, std::numeric_limits<double>::epsilon() * (Jr.row(i).cwiseAbs() * X.cwiseAbs()).sum());
+      floor = std::max(floor, std::numeric_limits<double>::epsilon() * (Jr.row(i).cwiseAbs() * U.cwiseAbs()).sum());
     if (res <= floor) break;
     // Least squares: one equation is redundant (the forward force balance follows from
     // the wheels' spin equations without drive torque).
     const Eigen::VectorXd step = Jr.completeOrthogonalDecomposition().solve(-r);
-    X += step;
+    U += step;
   }
-  X = best_X;
-  x = state_of(X);
+  U = best_U;
+  x = state_of(U);
   res = full_residual(x, xd);
   out.floor = floor;
   if (!(res <= 1e3 * floor + 1e-14))
@@ -203,16 +202,16 @@ SteadyState upright_steady_state(Simulator<Model>& sim, double v, int max_iterat
                              std::to_string(out.iterations) + " iterations");
   out.x = x;
   out.residual = res;
-  out.pitch = -X[1];
+  out.pitch = -U[1];
   return out;
 }
 
 // The linearisation of the tyred bicycle about upright straight running, without the
 // coordinates it does not depend on (position in the plane, heading, wheel angles).
 template <class Model>
-LinearModel linearize_upright(Simulator<Model>& sim, const SteadyState& s) {
-  typename Simulator<Model>::State x = s.x;
-  return linearize<Model>(sim, 0.0, x, {"x", "y", "rot_z", "thetaR", "thetaF"});
+LinearModel linearize_upright(OdeSystem<Model>& sys, const SteadyState& s) {
+  typename OdeSystem<Model>::State x = s.x;
+  return linearize(sys, 0.0, x, {"x", "y", "rot_z", "thetaR", "thetaF"});
 }
 
 }  // namespace bikedyn

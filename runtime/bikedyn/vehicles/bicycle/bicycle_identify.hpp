@@ -3,9 +3,9 @@
 // modes have died out, and fit eq. (19) with a weave pair and a capsize rate.
 #pragma once
 
-#include "bicycle_modes.hpp"
-#include "bicycle_scenarios.hpp"
-#include "identify.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle_scenarios.hpp"
+#include "bikedyn/analysis/identify.hpp"
 
 #include <string>
 #include <vector>
@@ -42,7 +42,7 @@ IdentifiedModes identify_from_pulse(Simulator<Model>& sim, double v, const Ident
   sc.dt = o.dt;
   const auto run = run_scenario(sim, sc);
   const SimulationResult& r = run.result;
-  const int iroll = ModelInfo<Model>::output("roll"), irate = ModelInfo<Model>::output("steer_rate");
+  constexpr int iroll = Model::Out::roll, irate = Model::Out::steer_rate;
   IdentifiedModes out;
   out.v = v;
   std::vector<double> t, roll, rate;

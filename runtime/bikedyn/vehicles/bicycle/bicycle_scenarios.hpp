@@ -3,8 +3,8 @@
 // the linearised model to the same pulses for comparison.
 #pragma once
 
-#include "bicycle.hpp"
-#include "simulator.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle.hpp"
+#include "bikedyn/integrate/simulator.hpp"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -55,10 +55,10 @@ struct ScenarioRun {
 template <class Model>
 ScenarioRun<Model> run_scenario(Simulator<Model>& sim, const BicycleScenario& sc) {
   ScenarioRun<Model> out;
-  out.start = upright_steady_state(sim, sc.speed);
+  out.start = upright_steady_state(sim.system(), sc.speed);
   std::vector<std::pair<int, InputPulse>> pulses;
   for (const auto& p : sc.pulses) pulses.push_back({ModelInfo<Model>::input(p.input), p});
-  sim.set_inputs([pulses](double t, const double*, double* in) {
+  sim.system().set_inputs([pulses](double t, const double*, double* in) {
     for (const auto& [i, p] : pulses) in[i] += p.at(t);
   });
   sim.clear_stops();
@@ -69,7 +69,7 @@ ScenarioRun<Model> run_scenario(Simulator<Model>& sim, const BicycleScenario& sc
   std::vector<double> edges;
   for (const auto& p : sc.pulses) edges.insert(edges.end(), {p.start, p.start + p.duration});
   out.result = sim.run(x0, 0.0, sc.t_end, sc.dt, edges);
-  sim.set_inputs(nullptr);
+  sim.system().set_inputs(nullptr);
   return out;
 }
 

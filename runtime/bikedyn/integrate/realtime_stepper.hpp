@@ -16,31 +16,34 @@
 // over a step (a zero-order hold, as a control loop delivers them).
 #pragma once
 
-#include "simulator.hpp"
+#include "bikedyn/core/ode_system.hpp"
 
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <utility>
 
 namespace bikedyn {
 
-template <class Model>
+// System: an unconstrained system with an exact Jacobian (OdeSystem<Model>).
+template <class SystemT>
 class RealTimeStepper {
  public:
-  using Sim = Simulator<Model>;
-  static constexpr int kN = Sim::kN, kNin = Model::kNinputs, kNp = Model::kNp;
-  using State = typename Sim::State;
-  using Params = typename Sim::Params;
+  using System = SystemT;
+  static_assert(System::kExactJacobian, "the real-time stepper needs the system's exact Jacobian");
+  static constexpr int kN = System::kN, kNin = System::kNin, kNp = System::kNp;
+  using State = typename System::State;
+  using Params = typename System::Params;
 
   // Status codes of step(): 0 ok, else the kernel's status (>0) or kSingular.
   static constexpr int kSingular = -100;
 
-  explicit RealTimeStepper(const Params& p) : sim_(p) {
+  explicit RealTimeStepper(System system) : sys_(std::move(system)) {
     x_.setZero();
     in_.setZero();
-    // The held inputs reach the model through the simulator's input function; the lambda
+    // The held inputs reach the model through the system's input function; the lambda
     // captures one pointer, so std::function stores it without allocating.
-    sim_.set_inputs([this](double, const double*, double* w) {
+    sys_.set_inputs([this](double, const double*, double* w) {
       for (int i = 0; i < kNin; ++i) w[i] = in_[i];
     });
   }
@@ -51,28 +54,28 @@ class RealTimeStepper {
   bool reset(const State& x, double t = 0.0) {
     x_ = x;
     t_ = t;
-    return Sim::normalise_quaternions(x_.data());
+    return System::normalise(x_.data());
   }
 
   // Advances by h with the inputs held at `inputs` (kNinputs values; NULL means zero).
   // On failure the state is left at the start of the step.
   int step(double h, const double* inputs) {
     for (int i = 0; i < kNin; ++i) in_[i] = inputs ? inputs[i] : 0.0;
-    int s = sim_.jacobian(t_, x_.data(), J_.data());  // evaluates f(t_n, x_n) on the way
+    int s = sys_.jacobian(t_, x_.data(), J_.data());  // evaluates f(t_n, x_n) on the way
     if (s) return s;
-    f_ = Eigen::Map<const State>(sim_.last_rates());
+    f_ = Eigen::Map<const State>(sys_.last_rates());
     W_.noalias() = -(kGamma * h) * J_;
     W_.diagonal().array() += 1.0;
     lu_.compute(W_);
     if (!(std::fabs(lu_.determinant()) > 0.0)) return kSingular;
     k1_ = lu_.solve(f_);
     x2_ = x_ + h * k1_;
-    s = sim_.rhs(t_ + h, x2_.data(), f_.data());
+    s = sys_.rhs(t_ + h, x2_.data(), f_.data());
     if (s) return s;
     f_ -= 2.0 * k1_;
     k2_ = lu_.solve(f_);
     x_ += h * (1.5 * k1_ + 0.5 * k2_);
-    Sim::normalise_quaternions(x_.data());
+    System::normalise(x_.data());
     t_ += h;
     return 0;
   }
@@ -80,16 +83,17 @@ class RealTimeStepper {
   const State& state() const { return x_; }
   double time() const { return t_; }
   // The model's outputs at the current state and last inputs.
-  int outputs(double* y) { return sim_.outputs(t_, x_.data(), y); }
-  const char* last_error() const { return sim_.last_error(); }
+  int outputs(double* y) { return sys_.outputs(t_, x_.data(), y); }
+  const char* last_error() const { return sys_.last_error(); }
+  System& system() { return sys_; }
 
  private:
   static constexpr double kGamma = 1.0 + 0.70710678118654752440;
 
-  Sim sim_;
+  System sys_;
   State x_, x2_, f_, k1_, k2_;
-  typename Sim::Jacobian J_, W_;
-  Eigen::PartialPivLU<typename Sim::Jacobian> lu_;
+  typename System::Jacobian J_, W_;
+  Eigen::PartialPivLU<typename System::Jacobian> lu_;
   Eigen::Matrix<double, kNin == 0 ? 1 : kNin, 1> in_;
   double t_ = 0.0;
 };

@@ -1,6 +1,6 @@
-#include "bicycle_parameters.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
 
-#include "parameters.hpp"
+#include "bikedyn/io/parameters.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "parameters.hpp"
+#include "bikedyn/io/parameters.hpp"
 
 #include <cmath>
 #include <fstream>

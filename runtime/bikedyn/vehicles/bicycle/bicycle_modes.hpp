@@ -10,8 +10,8 @@
 // castering (the faster one). The other modes come from the tyres.
 #pragma once
 
-#include "bicycle.hpp"
-#include "roots.hpp"
+#include "bikedyn/vehicles/bicycle/bicycle.hpp"
+#include "bikedyn/analysis/roots.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -89,7 +89,7 @@ inline double amplitude(const std::string& n, std::complex<double> c, std::compl
 
 // Linearises at the steady state of speed v and labels every eigenvalue.
 template <class Model>
-BicycleEigen bicycle_eigen(Simulator<Model>& sim, double v) {
+BicycleEigen bicycle_eigen(OdeSystem<Model>& sim, double v) {
   using Info = ModelInfo<Model>;
   const SteadyState st = upright_steady_state(sim, v);
   const LinearModel lm = linearize_upright(sim, st);
@@ -214,7 +214,7 @@ struct CharacteristicSpeeds {
 // Locates v_w and v_c by Brent's method on the labelled real parts, bracketed by a scan
 // from v_min to v_max in steps of dv.
 template <class Model>
-CharacteristicSpeeds characteristic_speeds(Simulator<Model>& sim, double v_min, double v_max, double dv,
+CharacteristicSpeeds characteristic_speeds(OdeSystem<Model>& sim, double v_min, double v_max, double dv,
                                            double vtol = 1e-12) {
   CharacteristicSpeeds cs;
   auto weave_re = [&](double v) {

@@ -7,10 +7,11 @@
 // the right, and the forward speed is v = -rR (pitch rate + rear wheel rate).
 #pragma once
 
-#include "benchmark_linear.hpp"
-#include "bicycle_parameters.hpp"
-#include "constrained_simulator.hpp"
-#include "model_info.hpp"
+#include "bikedyn/vehicles/whipple/benchmark_linear.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
+#include "bikedyn/core/constrained_system.hpp"
+#include "bikedyn/integrate/cvode_integrator.hpp"
+#include "bikedyn/core/model_info.hpp"
 
 #include "whipple.hpp"
 
@@ -21,17 +22,28 @@
 namespace bikedyn {
 
 using WhippleModel = models::Whipple;
-using WhippleSimulator = ConstrainedSimulator<WhippleModel>;
+using WhippleSystem = ConstrainedSystem<WhippleModel>;
+using WhippleSimulator = CvodeIntegrator<WhippleSystem>;
+
+// The no-slip bicycle is not stiff: Adams-Moulton with Newton on the difference Jacobian,
+// tight tolerances (the benchmark's Figure 4 to 1e-10).
+inline SolverOptions whipple_solver_options() {
+  SolverOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.method = SolverOptions::Method::kAdams;
+  return o;
+}
 
 // The model's parameter vector: every parameter of the model is a BicycleParameters field
 // under the same name.
-inline WhippleSimulator::Params whipple_parameters(const BicycleParameters& b) {
-  WhippleSimulator::Params p;
+inline WhippleSystem::Params whipple_parameters(const BicycleParameters& b) {
+  WhippleSystem::Params p;
   for (int i = 0; i < WhippleModel::kNp; ++i) p[i] = b[WhippleModel::p_names()[i]];
   return p;
 }
 
-inline BenchmarkMatrices whipple_benchmark_matrices(const WhippleSimulator::Params& p) {
+inline BenchmarkMatrices whipple_benchmark_matrices(const WhippleSystem::Params& p) {
   BenchmarkMatrices b;
   if (WhippleModel::benchmark_matrices(0.0, nullptr, nullptr, nullptr, nullptr, p.data(), b.M.data(),
                                        b.C1.data(), b.K0.data(), b.K2.data()) != 0)
@@ -56,19 +68,19 @@ struct WhippleStart {
 // A consistent state: pitch from the holonomic constraint, the dependent speeds from the
 // velocity constraints, and the rear wheel rate such that the forward speed is exactly
 // `speed` (it depends on the pitch rate, which depends on the rear wheel rate).
-inline WhippleSimulator::State whipple_start_state(WhippleSimulator& sim, const WhippleStart& s,
-                                                   WhippleSimulator::Coordinates* q_out = nullptr,
-                                                   WhippleSimulator::Speeds* u_out = nullptr) {
+inline WhippleSystem::State whipple_start_state(WhippleSystem& sim, const WhippleStart& s,
+                                               WhippleSystem::Coordinates* q_out = nullptr,
+                                               WhippleSystem::Speeds* u_out = nullptr) {
   using Info = ModelInfo<WhippleModel>;
   const double rR = sim.parameters()[Info::p("rR")];
-  WhippleSimulator::Coordinates q = WhippleSimulator::Coordinates::Zero();
-  WhippleSimulator::Speeds u = WhippleSimulator::Speeds::Zero();
+  WhippleSystem::Coordinates q = WhippleSystem::Coordinates::Zero();
+  WhippleSystem::Speeds u = WhippleSystem::Speeds::Zero();
   q[Info::q("roll")] = s.roll;
   q[Info::q("steer")] = s.steer;
   u[Info::u("roll_rate")] = s.roll_rate;
   u[Info::u("steer_rate")] = s.steer_rate;
   const int rear = Info::u("rear_wheel_rate"), pitch = Info::u("pitch_rate");
-  WhippleSimulator::State x;
+  WhippleSystem::State x;
   for (int it = 0; it < 50; ++it) {
     const double previous = u[rear];
     u[rear] = -s.speed / rR - u[pitch];

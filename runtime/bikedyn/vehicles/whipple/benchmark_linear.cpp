@@ -1,6 +1,6 @@
-#include "benchmark_linear.hpp"
+#include "bikedyn/vehicles/whipple/benchmark_linear.hpp"
 
-#include "roots.hpp"
+#include "bikedyn/analysis/roots.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

@@ -1,6 +1,6 @@
-#include "tyre_data.hpp"
+#include "bikedyn/io/tyre_data.hpp"
 
-#include "parameters.hpp"
+#include "bikedyn/io/parameters.hpp"
 
 #include <fmt/format.h>
 

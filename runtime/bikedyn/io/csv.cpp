@@ -1,4 +1,4 @@
-#include "csv.hpp"
+#include "bikedyn/io/csv.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-#include "eigen_plot.hpp"
+#include "bikedyn/io/eigen_plot.hpp"
 
-#include "plot.hpp"
+#include "bikedyn/io/plot.hpp"
 
 #include <fmt/format.h>
 

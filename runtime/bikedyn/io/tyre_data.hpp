@@ -16,7 +16,7 @@
 // The static loads follow from the bicycle's mass distribution.
 #pragma once
 
-#include "bicycle_parameters.hpp"
+#include "bikedyn/io/bicycle_parameters.hpp"
 
 #include <string>
 

@@ -40,6 +40,12 @@ struct ModelInfo {
     for (int i = 0; i < Model::kNz; ++i) if (n == Model::z_names()[i]) return Model::kNq + Model::kNu + i;
     throw std::invalid_argument("model " + std::string(Model::kName) + " has no state named '" + n + "'");
   }
+  // Name of entry i of the full state x = [q, u, z] (no allocation).
+  static const char* state_name(int i) {
+    if (i < Model::kNq) return Model::q_names()[i];
+    if (i < Model::kNq + Model::kNu) return Model::u_names()[i - Model::kNq];
+    return Model::z_names()[i - Model::kNq - Model::kNu];
+  }
   static std::vector<std::string> state_names() {
     std::vector<std::string> v;
     for (int i = 0; i < Model::kNq; ++i) v.emplace_back(Model::q_names()[i]);

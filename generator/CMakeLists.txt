@@ -10,6 +10,10 @@ add_library(bikegen_lib STATIC
   codegen/c_printer.cpp
   codegen/kernel.cpp
   codegen/emitter.cpp
+  tyre/contact_geometry.cpp
+  tyre/knife_edge.cpp
+  tyre/slip.cpp
+  tyre/linear_force_law.cpp
   tyre/tyre.cpp
   models/models.cpp
   models/wheel.cpp

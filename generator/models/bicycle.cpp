@@ -52,17 +52,17 @@ struct Benchmark {
 // stiffness (brush model with an isotropic tread), relaxation length 0.25 m (measured
 // 0.2-0.3 m), vertical stiffness 120 kN/m and damping 4000 N s/m (kick-plate model). The
 // stiffnesses are constant (the paper's form), at the static load of each wheel.
-tyre::TyreDefaults bicycle_tyre(double radius, double load) {
-  tyre::TyreDefaults d;
+tyre::KnifeEdgeLinearDefaults bicycle_tyre(double radius, double load) {
+  tyre::KnifeEdgeLinearDefaults d;
   d.radius = radius;
-  d.k_vertical = 120e3;
-  d.c_vertical = 4000.0;
-  d.C_alpha = 11.46 * load;
-  d.C_kappa = 11.46 * load;
-  d.C_gamma = 0.573 * load;
-  d.sigma_alpha = 0.25;
-  d.sigma_kappa = 0.25;
-  d.epsilon = 0.01;
+  d.force_law.k_vertical = 120e3;
+  d.force_law.c_vertical = 4000.0;
+  d.force_law.C_alpha = 11.46 * load;
+  d.force_law.C_kappa = 11.46 * load;
+  d.force_law.C_gamma = 0.573 * load;
+  d.slip.sigma_alpha = 0.25;
+  d.slip.sigma_kappa = 0.25;
+  d.slip.epsilon = 0.01;
   return d;
 }
 
@@ -100,10 +100,10 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
   const ex omegaR = R.speed("omegaR", "rad/s", "rear wheel spin rate relative to the rear frame");
   const ex omegaF = R.speed("omegaF", "rad/s", "front wheel spin rate relative to the front frame");
 
-  tyre::TyreStates stR, stF;
+  tyre::SlipStates stR, stF;
   if (variant == tyre::SlipVariant::kRelaxation) {
-    stR = tyre::declare_states(R, "R", "rear tyre");
-    stF = tyre::declare_states(R, "F", "front tyre");
+    stR = tyre::declare_slip_states(R, "R", "rear tyre");
+    stF = tyre::declare_slip_states(R, "F", "front tyre");
   }
 
   // ---- Inputs --------------------------------------------------------------------------
@@ -138,10 +138,10 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
   const ex mF = R.parameter("mF", "kg", "front wheel mass", bm.mF);
   const ex IFxx = R.parameter("IFxx", "kg*m^2", "front wheel diametral inertia", bm.IFxx);
   const ex IFyy = R.parameter("IFyy", "kg*m^2", "front wheel polar inertia", bm.IFyy);
-  const tyre::TyreParameters tR =
-      tyre::declare_parameters(R, "R", "rear", variant, bicycle_tyre(bm.rR, bm.rear_load()), rR);
-  const tyre::TyreParameters tF =
-      tyre::declare_parameters(R, "F", "front", variant, bicycle_tyre(bm.rF, bm.front_load()), rF);
+  const tyre::Tyre tyre_R =
+      tyre::knife_edge_linear_tyre(R, "R", "rear", variant, bicycle_tyre(bm.rR, bm.rear_load()), stR, rR);
+  const tyre::Tyre tyre_F =
+      tyre::knife_edge_linear_tyre(R, "F", "front", variant, bicycle_tyre(bm.rF, bm.front_load()), stF, rF);
   const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", bm.xB);
   const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", bm.zB);
   const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", bm.xB);
@@ -220,8 +220,8 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
   const tyre::WheelMotion motion_F{p_F, mech::express(v_F, N).c,
                                    mech::express(Vector(H, Vec3(0, 1, 0)), N).c,
                                    mech::express(Vector(H, front_wheel.spin_omega), N).c};
-  const tyre::TyreContact cR = tyre::contact(motion_R, tR, variant, dt, stR);
-  const tyre::TyreContact cF = tyre::contact(motion_F, tF, variant, dt, stF);
+  const tyre::TyreContact cR = tyre_R.contact(motion_R, dt);
+  const tyre::TyreContact cF = tyre_F.contact(motion_F, dt);
 
   // ---- Kane's equations ----------------------------------------------------------------
   mech::KaneMethod kane(R, dt);
@@ -229,8 +229,8 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
     kane.add_body(*b);
     kane.add_force(b->com_velocity, Vector(N, Vec3(0, 0, -b->mass * g)));
   }
-  kane.add_force(Vector(N, cR.v_s), Vector(N, cR.force));
-  kane.add_force(Vector(N, cF.v_s), Vector(N, cF.force));
+  kane.add_force(Vector(N, cR.kinematics.v_s), Vector(N, cR.force));
+  kane.add_force(Vector(N, cF.kinematics.v_s), Vector(N, cF.force));
   kane.add_force(v_saddle, Vector(B, Vec3(0, -F_saddle, 0)));
   // Steer torque: on H about the downward steer axis (positive delta), reaction on B.
   kane.add_torque(w_H, Vector(H, Vec3(0, 0, -T_steer)));
@@ -288,19 +288,20 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
       {"forward_speed", "m/s", "rear wheel centre speed along the heading", forward_speed},
   };
   auto tyre_outputs = [&](const tyre::TyreContact& cc, const std::string& s, const std::string& which) {
-    def.outputs.push_back({"Fx" + s, "N", which + " longitudinal tyre force", cc.Fx});
-    def.outputs.push_back({"Fy" + s, "N", which + " lateral tyre force", cc.Fy});
-    def.outputs.push_back({"Fz" + s, "N", which + " normal load", cc.Fz});
-    def.outputs.push_back({"kappa" + s, "-", which + " longitudinal slip", cc.kappa});
-    def.outputs.push_back({"alpha" + s, "rad", which + " slip angle", cc.alpha});
-    def.outputs.push_back({"v_cx" + s, "m/s", which + " contact-point propagation speed", cc.v_cx});
-    def.outputs.push_back({"v_sx" + s, "m/s", which + " longitudinal slip velocity", cc.v_sx});
-    def.outputs.push_back({"v_sy" + s, "m/s", which + " lateral slip velocity", cc.v_sy});
-    def.outputs.push_back({"camber" + s, "rad", which + " camber angle", cc.camber});
-    def.outputs.push_back({"sin_theta" + s, "-", which + " wheel |n x e_s| (0: lying flat)", cc.sin_theta});
-    def.outputs.push_back({"height" + s, "m", which + " contact point height above the road", cc.height});
-    def.outputs.push_back({"x_contact" + s, "m", which + " contact point, x", (s == "R" ? O_R : p_F)[0] + cc.r[0]});
-    def.outputs.push_back({"y_contact" + s, "m", which + " contact point, y", (s == "R" ? O_R : p_F)[1] + cc.r[1]});
+    const tyre::ContactKinematics& k = cc.kinematics;
+    def.outputs.push_back({"Fx" + s, "N", which + " longitudinal tyre force", cc.horizontal.Fx});
+    def.outputs.push_back({"Fy" + s, "N", which + " lateral tyre force", cc.horizontal.Fy});
+    def.outputs.push_back({"Fz" + s, "N", which + " normal load", cc.normal.Fz});
+    def.outputs.push_back({"kappa" + s, "-", which + " longitudinal slip", cc.slip.kappa});
+    def.outputs.push_back({"alpha" + s, "rad", which + " slip angle", cc.slip.alpha});
+    def.outputs.push_back({"v_cx" + s, "m/s", which + " contact-point propagation speed", k.v_cx});
+    def.outputs.push_back({"v_sx" + s, "m/s", which + " longitudinal slip velocity", k.v_sx});
+    def.outputs.push_back({"v_sy" + s, "m/s", which + " lateral slip velocity", k.v_sy});
+    def.outputs.push_back({"camber" + s, "rad", which + " camber angle", cc.slip.camber});
+    def.outputs.push_back({"sin_theta" + s, "-", which + " wheel |n x e_s| (0: lying flat)", k.sin_theta});
+    def.outputs.push_back({"height" + s, "m", which + " contact point height above the road", k.height});
+    def.outputs.push_back({"x_contact" + s, "m", which + " contact point, x", (s == "R" ? O_R : p_F)[0] + k.r[0]});
+    def.outputs.push_back({"y_contact" + s, "m", which + " contact point, y", (s == "R" ? O_R : p_F)[1] + k.r[1]});
   };
   tyre_outputs(cR, "R", "rear");
   tyre_outputs(cF, "F", "front");

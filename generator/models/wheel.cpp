@@ -40,22 +40,22 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
   const ex wy = R.speed("wy", "rad/s", "angular velocity about the axle (wheel y axis)");
   const ex wz = R.speed("wz", "rad/s", "angular velocity about the wheel's z axis");
 
-  tyre::TyreStates states;
-  if (variant == tyre::SlipVariant::kRelaxation) states = tyre::declare_states(R, "", "tyre");
+  tyre::SlipStates states;
+  if (variant == tyre::SlipVariant::kRelaxation) states = tyre::declare_slip_states(R, "", "tyre");
 
   // Parameters: the benchmark rear wheel (Meijaard et al. 2007) and a bicycle tyre.
   const ex m = R.parameter("m", "kg", "wheel mass", 2.0);
   const ex Ixx = R.parameter("Ixx", "kg*m^2", "diametral moment of inertia (Izz = Ixx)", 0.0603);
   const ex Iyy = R.parameter("Iyy", "kg*m^2", "polar moment of inertia about the axle", 0.12);
   const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", 9.81);
-  tyre::TyreDefaults td;
+  tyre::KnifeEdgeLinearDefaults td;
   td.radius = 0.3;
   // Load-normalised cornering stiffness 11.46 /rad (Dressel 2013, via the kick-plate
   // model) at the static load m g = 19.62 N; longitudinal equal to lateral, as the brush
   // model gives for an isotropic tread.
-  td.C_alpha = 11.46 * 2.0 * 9.81;
-  td.C_kappa = 11.46 * 2.0 * 9.81;
-  const tyre::TyreParameters tp = tyre::declare_parameters(R, "", "tyre", variant, td);
+  td.force_law.C_alpha = 11.46 * 2.0 * 9.81;
+  td.force_law.C_kappa = 11.46 * 2.0 * 9.81;
+  const tyre::Tyre wheel_tyre = tyre::knife_edge_linear_tyre(R, "", "tyre", variant, td, states);
 
   // Kinematics: x' = v, quaternion rate from the body angular velocity.
   const Vec3 omega_w(wx, wy, wz);
@@ -78,12 +78,13 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
   wheel.com_velocity = Vector(N, v);
 
   tyre::WheelMotion motion{centre, v, Rnw * Vec3(0, 1, 0), Rnw * omega_w};
-  const tyre::TyreContact c = tyre::contact(motion, tp, variant, dt, states);
+  const tyre::TyreContact c = wheel_tyre.contact(motion, dt);
+  const tyre::ContactKinematics& k = c.kinematics;
 
   mech::KaneMethod kane(R, dt);
   kane.add_body(wheel);
   kane.add_force(Vector(N, v), Vector(N, Vec3(0, 0, -m * g)));
-  kane.add_force(Vector(N, c.v_s), Vector(N, c.force));
+  kane.add_force(Vector(N, k.v_s), Vector(N, c.force));
   const mech::KaneEquations eq = kane.equations();
 
   ModelDefinition def;
@@ -113,23 +114,23 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
   const ex potential = m * g * z;
   const ex kinetic = kane.kinetic_energy();
   def.outputs = {
-      {"v_ax", "m/s", "wheel-centre speed along e_l", c.v_ax},
-      {"v_cx", "m/s", "contact-point propagation speed (v_a + r') . e_l", c.v_cx},
-      {"r_dot_el", "m/s", "r' . e_l from the symbolic time derivative of r", c.r_dot_el},
-      {"r_dot_el_eq17", "m/s", "r' . e_l from the closed form of eq. (17)", c.r_dot_el_eq17},
-      {"v_sx", "m/s", "longitudinal slip velocity v_s . e_l", c.v_sx},
-      {"v_sy", "m/s", "lateral slip velocity v_s . e_t", c.v_sy},
-      {"kappa", "-", "longitudinal slip", c.kappa},
-      {"alpha", "rad", "slip angle", c.alpha},
-      {"Fx", "N", "longitudinal tyre force along e_l", c.Fx},
-      {"Fy", "N", "lateral tyre force along e_t", c.Fy},
-      {"Fz", "N", "normal load", c.Fz},
-      {"height", "m", "height of the contact point above the road, eq. (4)", c.height},
-      {"sin_theta", "-", "|n x e_s|: 1 upright, 0 lying flat", c.sin_theta},
-      {"camber", "rad", "camber angle, positive leaning to the left of e_l", c.camber},
+      {"v_ax", "m/s", "wheel-centre speed along e_l", k.v_ax},
+      {"v_cx", "m/s", "contact-point propagation speed (v_a + r') . e_l", k.v_cx},
+      {"r_dot_el", "m/s", "r' . e_l from the symbolic time derivative of r", k.r_dot_el},
+      {"r_dot_el_eq17", "m/s", "r' . e_l from the closed form of eq. (17)", k.r_dot_el_closed},
+      {"v_sx", "m/s", "longitudinal slip velocity v_s . e_l", k.v_sx},
+      {"v_sy", "m/s", "lateral slip velocity v_s . e_t", k.v_sy},
+      {"kappa", "-", "longitudinal slip", c.slip.kappa},
+      {"alpha", "rad", "slip angle", c.slip.alpha},
+      {"Fx", "N", "longitudinal tyre force along e_l", c.horizontal.Fx},
+      {"Fy", "N", "lateral tyre force along e_t", c.horizontal.Fy},
+      {"Fz", "N", "normal load", c.normal.Fz},
+      {"height", "m", "height of the contact point above the road, eq. (4)", k.height},
+      {"sin_theta", "-", "|n x e_s|: 1 upright, 0 lying flat", k.sin_theta},
+      {"camber", "rad", "camber angle, positive leaning to the left of e_l", c.slip.camber},
       {"spin", "rad/s", "angular velocity about the axle", wy},
-      {"x_contact", "m", "contact point position, x", x + c.r[0]},
-      {"y_contact", "m", "contact point position, y", y + c.r[1]},
+      {"x_contact", "m", "contact point position, x", x + k.r[0]},
+      {"y_contact", "m", "contact point position, y", y + k.r[1]},
       {"kinetic_energy", "J", "kinetic energy", kinetic},
       {"potential_energy", "J", "gravitational potential energy m g z", potential},
       {"spring_energy", "J", "energy in the tyre's springs", c.spring_energy},

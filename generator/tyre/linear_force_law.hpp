@@ -1,0 +1,40 @@
+// The linear tyre force law of the wheel paper (section 2):
+//   Fz = s max(0, -k d - c d')  (unilateral: no pull once the wheel lifts off),
+//   Fx = s Ck kappa,  Fy = s (Ca alpha + Cg gamma),  Ck = Ck0 + Ckn Fz,  Ca = Ca0 + Can Fz,
+// with s = step(-d) the contact indicator: a wheel in the air feels no force.
+#pragma once
+
+#include "core/symbols.hpp"
+#include "tyre/force_law.hpp"
+
+#include <string>
+
+namespace bikegen::tyre {
+
+struct LinearForceLawDefaults {
+  double k_vertical = 120e3;   // vertical stiffness [N/m]
+  double c_vertical = 4000.0;  // vertical damping [N s/m]
+  double C_kappa = 0.0;        // longitudinal slip stiffness, constant part [N]
+  double C_kappa_load = 0.0;   // longitudinal slip stiffness per unit load [-]
+  double C_alpha = 0.0;        // cornering stiffness, constant part [N/rad]
+  double C_alpha_load = 0.0;   // cornering stiffness per unit load [1/rad]
+  double C_gamma = 0.0;        // camber stiffness [N/rad]
+};
+
+class LinearForceLaw : public ForceLaw {
+ public:
+  // Declares `kz<suffix>`, `cz<suffix>`, `Ck<suffix>`, `Ckn<suffix>`, `Ca<suffix>`,
+  // `Can<suffix>`, `Cg<suffix>` in this order.
+  LinearForceLaw(SymbolRegistry& reg, const std::string& suffix, const std::string& which,
+                 const LinearForceLawDefaults& d);
+
+  NormalContact normal(const ContactKinematics& k) const override;
+  HorizontalForces horizontal(const NormalContact& n, const SlipQuantities& s) const override;
+  SlipStiffness small_slip_stiffness() const override { return {C_kappa_, C_alpha_}; }
+
+ private:
+  ex k_vertical_, c_vertical_;
+  ex C_kappa_, C_kappa_load_, C_alpha_, C_alpha_load_, C_gamma_;
+};
+
+}  // namespace bikegen::tyre

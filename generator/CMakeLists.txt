@@ -15,7 +15,9 @@ add_library(bikegen_lib STATIC
   tyre/slip.cpp
   tyre/linear_force_law.cpp
   tyre/tyre.cpp
+  tyre/tyre_parameters.cpp
   models/models.cpp
+  models/benchmark_parameters.cpp
   models/wheel.cpp
   models/whipple.cpp
   models/bicycle.cpp

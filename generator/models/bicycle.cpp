@@ -20,8 +20,10 @@
 
 #include <cmath>
 #include "mechanics/kane.hpp"
+#include "models/benchmark_parameters.hpp"
 #include "models/models.hpp"
 #include "tyre/tyre.hpp"
+#include "tyre/tyre_parameters.hpp"
 
 namespace bikegen::models {
 
@@ -33,37 +35,16 @@ using mech::Vector;
 
 namespace {
 
-// Benchmark bicycle (Meijaard et al. 2007, Table 1).
-struct Benchmark {
-  double w = 1.02, c = 0.08, lambda = 0.31415926535897931, g = 9.81;  // lambda = pi/10
-  double rR = 0.3, mR = 2.0, IRxx = 0.0603, IRyy = 0.12;
-  double xB = 0.3, zB = -0.9, mB = 85.0, IBxx = 9.2, IByy = 11.0, IBzz = 2.8, IBxz = 2.4;
-  double xH = 0.9, zH = -0.7, mH = 4.0, IHxx = 0.05892, IHyy = 0.06, IHzz = 0.00708, IHxz = -0.00756;
-  double rF = 0.35, mF = 3.0, IFxx = 0.1405, IFyy = 0.28;
-  // Static wheel loads of the upright bicycle [N] from the mass distribution.
-  double total_mass() const { return mR + mB + mH + mF; }
-  double front_load() const { return g * (mB * xB + mH * xH + mF * w) / w; }
-  double rear_load() const { return g * total_mass() - front_load(); }
-};
-
-// Real bicycle tyre defaults (README.md, "Tyre parameters", gives the sources):
-// cornering stiffness 11.46 /rad and camber stiffness 0.573 /rad per unit load (Dressel
-// 2013 via the kick-plate model), longitudinal slip stiffness equal to the cornering
-// stiffness (brush model with an isotropic tread), relaxation length 0.25 m (measured
-// 0.2-0.3 m), vertical stiffness 120 kN/m and damping 4000 N s/m (kick-plate model). The
-// stiffnesses are constant (the paper's form), at the static load of each wheel.
-tyre::KnifeEdgeLinearDefaults bicycle_tyre(double radius, double load) {
-  tyre::KnifeEdgeLinearDefaults d;
-  d.radius = radius;
-  d.force_law.k_vertical = 120e3;
-  d.force_law.c_vertical = 4000.0;
-  d.force_law.C_alpha = 11.46 * load;
-  d.force_law.C_kappa = 11.46 * load;
-  d.force_law.C_gamma = 0.573 * load;
-  d.slip.sigma_alpha = 0.25;
-  d.slip.sigma_kappa = 0.25;
-  d.slip.epsilon = 0.01;
-  return d;
+// The remark this model adds to the benchmark's parameters that depend on the axes they
+// are given in (its own axes are z up).
+std::string axes_remark(benchmark::Parameter p) {
+  switch (p) {
+    case benchmark::kXB: case benchmark::kZB: case benchmark::kIBxx: case benchmark::kIBxz:
+    case benchmark::kXH: case benchmark::kZH: case benchmark::kIHxx: case benchmark::kIHxz:
+      return "benchmark axes";
+    default:
+      return "";
+  }
 }
 
 Mat3 benchmark_inertia(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
@@ -77,12 +58,12 @@ Mat3 benchmark_inertia(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
 ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name) {
   auto reg = std::make_shared<SymbolRegistry>();
   SymbolRegistry& R = *reg;
-  const Benchmark bm;
+  using benchmark::value;
 
   // ---- Coordinates and speeds --------------------------------------------------------
   const ex x = R.coordinate("x", "m", "rear wheel centre, x");
   const ex y = R.coordinate("y", "m", "rear wheel centre, y (to the left)");
-  const ex z = R.coordinate("z", "m", "rear wheel centre height", bm.rR);
+  const ex z = R.coordinate("z", "m", "rear wheel centre height", value(benchmark::kRR));
   const ex qw = R.coordinate("qw", "-", "rear frame orientation quaternion, scalar part", 1.0);
   const ex qx = R.coordinate("qx", "-", "rear frame orientation quaternion, x part");
   const ex qy = R.coordinate("qy", "-", "rear frame orientation quaternion, y part");
@@ -112,40 +93,20 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
   const ex T_drive = R.input("T_drive", "N*m", "drive torque on the rear wheel, positive forward");
 
   // ---- Parameters: the benchmark's 25 and g, under its names ---------------------------
-  const ex w = R.parameter("w", "m", "wheelbase", bm.w);
-  const ex c = R.parameter("c", "m", "trail", bm.c);
-  const ex lambda = R.parameter("lambda", "rad", "steer axis tilt from vertical", bm.lambda);
-  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", bm.g);
-  const ex rR = R.parameter("rR", "m", "rear wheel radius", bm.rR);
-  const ex mR = R.parameter("mR", "kg", "rear wheel mass", bm.mR);
-  const ex IRxx = R.parameter("IRxx", "kg*m^2", "rear wheel diametral inertia", bm.IRxx);
-  const ex IRyy = R.parameter("IRyy", "kg*m^2", "rear wheel polar inertia", bm.IRyy);
-  const ex xB = R.parameter("xB", "m", "rear frame centre of mass, x (benchmark axes)", bm.xB);
-  const ex zB = R.parameter("zB", "m", "rear frame centre of mass, z (benchmark axes, negative up)", bm.zB);
-  const ex mB = R.parameter("mB", "kg", "rear frame and rider mass", bm.mB);
-  const ex IBxx = R.parameter("IBxx", "kg*m^2", "rear frame inertia xx (benchmark axes)", bm.IBxx);
-  const ex IByy = R.parameter("IByy", "kg*m^2", "rear frame inertia yy", bm.IByy);
-  const ex IBzz = R.parameter("IBzz", "kg*m^2", "rear frame inertia zz", bm.IBzz);
-  const ex IBxz = R.parameter("IBxz", "kg*m^2", "rear frame inertia xz (benchmark axes)", bm.IBxz);
-  const ex xH = R.parameter("xH", "m", "front frame centre of mass, x (benchmark axes)", bm.xH);
-  const ex zH = R.parameter("zH", "m", "front frame centre of mass, z (benchmark axes)", bm.zH);
-  const ex mH = R.parameter("mH", "kg", "front frame mass", bm.mH);
-  const ex IHxx = R.parameter("IHxx", "kg*m^2", "front frame inertia xx (benchmark axes)", bm.IHxx);
-  const ex IHyy = R.parameter("IHyy", "kg*m^2", "front frame inertia yy", bm.IHyy);
-  const ex IHzz = R.parameter("IHzz", "kg*m^2", "front frame inertia zz", bm.IHzz);
-  const ex IHxz = R.parameter("IHxz", "kg*m^2", "front frame inertia xz (benchmark axes)", bm.IHxz);
-  const ex rF = R.parameter("rF", "m", "front wheel radius", bm.rF);
-  const ex mF = R.parameter("mF", "kg", "front wheel mass", bm.mF);
-  const ex IFxx = R.parameter("IFxx", "kg*m^2", "front wheel diametral inertia", bm.IFxx);
-  const ex IFyy = R.parameter("IFyy", "kg*m^2", "front wheel polar inertia", bm.IFyy);
-  const tyre::Tyre tyre_R =
-      tyre::knife_edge_linear_tyre(R, "R", "rear", variant, bicycle_tyre(bm.rR, bm.rear_load()), stR, rR);
-  const tyre::Tyre tyre_F =
-      tyre::knife_edge_linear_tyre(R, "F", "front", variant, bicycle_tyre(bm.rF, bm.front_load()), stF, rF);
-  const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", bm.xB);
-  const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", bm.zB);
-  const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", bm.xB);
-  const ex zP = R.parameter("zP", "m", "rider-head point for motion cueing, z (benchmark axes)", bm.zB - 0.7);
+  // (models/benchmark_parameters.cpp declares them, in the benchmark's axes.)
+  const auto [w, c, lambda, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy,
+              IHzz, IHxz, rF, mF, IFxx, IFyy] = benchmark::declare(R, axes_remark);
+  // The tyres (tyre/tyre_parameters.cpp) at the static load of each wheel.
+  const tyre::Tyre tyre_R = tyre::knife_edge_linear_tyre(
+      R, "R", "rear", variant,
+      tyre::data::at_static_load(value(benchmark::kRR), benchmark::rear_static_load()), stR, rR);
+  const tyre::Tyre tyre_F = tyre::knife_edge_linear_tyre(
+      R, "F", "front", variant,
+      tyre::data::at_static_load(value(benchmark::kRF), benchmark::front_static_load()), stF, rF);
+  const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", value(benchmark::kXB));
+  const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", value(benchmark::kZB));
+  const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", value(benchmark::kXB));
+  const ex zP = R.parameter("zP", "m", "rider-head point for motion cueing, z (benchmark axes)", value(benchmark::kZB) - 0.7);
 
   // ---- Kinematics ------------------------------------------------------------------------
   const Vec3 omega_B(wx, wy, wz);

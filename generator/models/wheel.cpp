@@ -8,8 +8,10 @@
 // M = diag(m, m, m, Ixx, Iyy, Izz).
 #include "core/nonsmooth.hpp"
 #include "mechanics/kane.hpp"
+#include "models/benchmark_parameters.hpp"
 #include "models/models.hpp"
 #include "tyre/tyre.hpp"
+#include "tyre/tyre_parameters.hpp"
 
 namespace bikegen::models {
 
@@ -28,7 +30,7 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
   // Coordinates and speeds, in their fixed order.
   const ex x = R.coordinate("x", "m", "wheel centre position, x");
   const ex y = R.coordinate("y", "m", "wheel centre position, y");
-  const ex z = R.coordinate("z", "m", "wheel centre height", 0.3);
+  const ex z = R.coordinate("z", "m", "wheel centre height", benchmark::value(benchmark::kRR));
   const ex qw = R.coordinate("qw", "-", "orientation quaternion, scalar part", 1.0);
   const ex qx = R.coordinate("qx", "-", "orientation quaternion, x part");
   const ex qy = R.coordinate("qy", "-", "orientation quaternion, y part");
@@ -43,18 +45,18 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
   tyre::SlipStates states;
   if (variant == tyre::SlipVariant::kRelaxation) states = tyre::declare_slip_states(R, "", "tyre");
 
-  // Parameters: the benchmark rear wheel (Meijaard et al. 2007) and a bicycle tyre.
-  const ex m = R.parameter("m", "kg", "wheel mass", 2.0);
-  const ex Ixx = R.parameter("Ixx", "kg*m^2", "diametral moment of inertia (Izz = Ixx)", 0.0603);
-  const ex Iyy = R.parameter("Iyy", "kg*m^2", "polar moment of inertia about the axle", 0.12);
-  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", 9.81);
-  tyre::KnifeEdgeLinearDefaults td;
-  td.radius = 0.3;
-  // Load-normalised cornering stiffness 11.46 /rad (Dressel 2013, via the kick-plate
-  // model) at the static load m g = 19.62 N; longitudinal equal to lateral, as the brush
-  // model gives for an isotropic tread.
-  td.force_law.C_alpha = 11.46 * 2.0 * 9.81;
-  td.force_law.C_kappa = 11.46 * 2.0 * 9.81;
+  // Parameters: the benchmark rear wheel (Meijaard et al. 2007, models/benchmark_parameters)
+  // and the bicycle tyre (tyre/tyre_parameters) at the static load m g = 19.62 N, without
+  // camber stiffness (Cg = 0: the single wheel's tests and the README's Euler-disc runs are
+  // for the tyre without it).
+  using benchmark::value;
+  const double mass = value(benchmark::kMR), gravity = value(benchmark::kG);
+  const ex m = R.parameter("m", "kg", "wheel mass", mass);
+  const ex Ixx = R.parameter("Ixx", "kg*m^2", "diametral moment of inertia (Izz = Ixx)", value(benchmark::kIRxx));
+  const ex Iyy = R.parameter("Iyy", "kg*m^2", "polar moment of inertia about the axle", value(benchmark::kIRyy));
+  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", gravity);
+  tyre::KnifeEdgeLinearDefaults td = tyre::data::at_static_load(value(benchmark::kRR), mass * gravity);
+  td.force_law.C_gamma = 0.0;
   const tyre::Tyre wheel_tyre = tyre::knife_edge_linear_tyre(R, "", "tyre", variant, td, states);
 
   // Kinematics: x' = v, quaternion rate from the body angular velocity.

@@ -23,6 +23,7 @@
 // Forward speed v = -rR (pitch rate + rear wheel rate).
 #include "mechanics/constraints.hpp"
 #include "mechanics/kane.hpp"
+#include "models/benchmark_parameters.hpp"
 #include "models/models.hpp"
 
 #include <cmath>
@@ -37,15 +38,6 @@ using mech::Vector;
 
 namespace {
 
-// Benchmark bicycle, Meijaard et al. (2007) Table 1: the parameter defaults.
-struct Benchmark {
-  double w = 1.02, c = 0.08, lambda = M_PI / 10.0, g = 9.81;
-  double rR = 0.3, mR = 2.0, IRxx = 0.0603, IRyy = 0.12;
-  double xB = 0.3, zB = -0.9, mB = 85.0, IBxx = 9.2, IByy = 11.0, IBzz = 2.8, IBxz = 2.4;
-  double xH = 0.9, zH = -0.7, mH = 4.0, IHxx = 0.05892, IHyy = 0.06, IHzz = 0.00708, IHxz = -0.00756;
-  double rF = 0.35, mF = 3.0, IFxx = 0.1405, IFyy = 0.28;
-};
-
 Mat3 symmetric_xz(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
   Mat3 I = Mat3::diagonal(xx, yy, zz);
   I(0, 2) = xz;
@@ -58,7 +50,6 @@ Mat3 symmetric_xz(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
 ModelDefinition make_whipple() {
   auto reg = std::make_shared<SymbolRegistry>();
   SymbolRegistry& R = *reg;
-  const Benchmark bm;
 
   // ---- Coordinates and speeds (independent speeds first) ---------------------------------
   const ex x = R.coordinate("x", "m", "rear contact point, x (forward at yaw 0)");
@@ -81,32 +72,9 @@ ModelDefinition make_whipple() {
   const ex T_steer = R.input("steer_torque", "N*m", "steer torque T_delta, front frame on rear frame, positive steering right");
 
   // ---- Parameters: the benchmark's 25 and g, under its names, in its axes ----------------
-  const ex w = R.parameter("w", "m", "wheelbase", bm.w);
-  const ex c = R.parameter("c", "m", "trail", bm.c);
-  const ex lambda = R.parameter("lambda", "rad", "steer axis tilt from vertical", bm.lambda);
-  const ex g = R.parameter("g", "m/s^2", "gravitational acceleration", bm.g);
-  const ex rR = R.parameter("rR", "m", "rear wheel radius", bm.rR);
-  const ex mR = R.parameter("mR", "kg", "rear wheel mass", bm.mR);
-  const ex IRxx = R.parameter("IRxx", "kg*m^2", "rear wheel diametral moment of inertia (IRzz = IRxx)", bm.IRxx);
-  const ex IRyy = R.parameter("IRyy", "kg*m^2", "rear wheel polar moment of inertia", bm.IRyy);
-  const ex xB = R.parameter("xB", "m", "rear frame centre of mass, x", bm.xB);
-  const ex zB = R.parameter("zB", "m", "rear frame centre of mass, z (negative: above the road)", bm.zB);
-  const ex mB = R.parameter("mB", "kg", "rear frame and rider mass", bm.mB);
-  const ex IBxx = R.parameter("IBxx", "kg*m^2", "rear frame inertia about its centre of mass, xx", bm.IBxx);
-  const ex IByy = R.parameter("IByy", "kg*m^2", "rear frame inertia, yy", bm.IByy);
-  const ex IBzz = R.parameter("IBzz", "kg*m^2", "rear frame inertia, zz", bm.IBzz);
-  const ex IBxz = R.parameter("IBxz", "kg*m^2", "rear frame inertia, xz (benchmark sign)", bm.IBxz);
-  const ex xH = R.parameter("xH", "m", "front frame centre of mass, x", bm.xH);
-  const ex zH = R.parameter("zH", "m", "front frame centre of mass, z (negative: above the road)", bm.zH);
-  const ex mH = R.parameter("mH", "kg", "front frame mass", bm.mH);
-  const ex IHxx = R.parameter("IHxx", "kg*m^2", "front frame inertia about its centre of mass, xx", bm.IHxx);
-  const ex IHyy = R.parameter("IHyy", "kg*m^2", "front frame inertia, yy", bm.IHyy);
-  const ex IHzz = R.parameter("IHzz", "kg*m^2", "front frame inertia, zz", bm.IHzz);
-  const ex IHxz = R.parameter("IHxz", "kg*m^2", "front frame inertia, xz (benchmark sign)", bm.IHxz);
-  const ex rF = R.parameter("rF", "m", "front wheel radius", bm.rF);
-  const ex mF = R.parameter("mF", "kg", "front wheel mass", bm.mF);
-  const ex IFxx = R.parameter("IFxx", "kg*m^2", "front wheel diametral moment of inertia (IFzz = IFxx)", bm.IFxx);
-  const ex IFyy = R.parameter("IFyy", "kg*m^2", "front wheel polar moment of inertia", bm.IFyy);
+  // (models/benchmark_parameters.cpp declares them; these are the model's own axes.)
+  const auto [w, c, lambda, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy,
+              IHzz, IHxz, rF, mF, IFxx, IFyy] = benchmark::declare(R);
 
   // ---- Kinematics: q' = N(q) u -------------------------------------------------------------
   // The rear contact point moves along the rolled frame's x axis at v = -rR (theta' +
@@ -250,8 +218,8 @@ ModelDefinition make_whipple() {
   op.coordinates = {R.by_name("roll").index, R.by_name("steer").index};
   op.speeds = {R.by_name("roll_rate").index, R.by_name("steer_rate").index};
   op.check_values = R.parameter_values();
-  op.check_values[sl] = std::sin(bm.lambda);
-  op.check_values[cl] = std::cos(bm.lambda);
+  op.check_values[sl] = std::sin(benchmark::value(benchmark::kLambda));
+  op.check_values[cl] = std::cos(benchmark::value(benchmark::kLambda));
   op.check_values[v] = 3.7;  // any speed: the checks hold at every speed
   const mech::SecondOrderForm lin = mech::linearise_steady_motion(sys, op);
   const unsigned kPlain = GiNaC::subs_options::no_pattern;

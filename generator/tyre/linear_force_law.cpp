@@ -1,20 +1,24 @@
 #include "tyre/linear_force_law.hpp"
 
 #include "core/nonsmooth.hpp"
+#include "tyre/tyre_parameters.hpp"
 
 namespace bikegen::tyre {
 
 LinearForceLaw::LinearForceLaw(SymbolRegistry& reg, const std::string& suf, const std::string& which,
                                const LinearForceLawDefaults& d) {
   // One statement each: the registry's order is the parameter table's order.
-  k_vertical_ = reg.parameter("kz" + suf, "N/m", which + " tyre vertical stiffness", d.k_vertical);
-  c_vertical_ = reg.parameter("cz" + suf, "N*s/m", which + " tyre vertical damping", d.c_vertical);
+  // Units and descriptions shared with the tyre data file's fields come from its table.
+  const ParameterFact& kz = data::fact(data::kKz);
+  const ParameterFact& cz = data::fact(data::kCz);
+  const ParameterFact& ck_per_load = data::fact(data::kCkPerLoad);
+  const ParameterFact& ca_per_load = data::fact(data::kCaPerLoad);
+  k_vertical_ = reg.parameter("kz" + suf, kz.unit, which + " tyre " + kz.description, d.k_vertical);
+  c_vertical_ = reg.parameter("cz" + suf, cz.unit, which + " tyre " + cz.description, d.c_vertical);
   C_kappa_ = reg.parameter("Ck" + suf, "N", which + " longitudinal slip stiffness, constant part", d.C_kappa);
-  C_kappa_load_ = reg.parameter("Ckn" + suf, "-", which + " longitudinal slip stiffness per unit vertical load",
-                                d.C_kappa_load);
+  C_kappa_load_ = reg.parameter("Ckn" + suf, ck_per_load.unit, which + " " + ck_per_load.description, d.C_kappa_load);
   C_alpha_ = reg.parameter("Ca" + suf, "N/rad", which + " cornering stiffness, constant part", d.C_alpha);
-  C_alpha_load_ = reg.parameter("Can" + suf, "1/rad", which + " cornering stiffness per unit vertical load",
-                                d.C_alpha_load);
+  C_alpha_load_ = reg.parameter("Can" + suf, ca_per_load.unit, which + " " + ca_per_load.description, d.C_alpha_load);
   C_gamma_ = reg.parameter("Cg" + suf, "N/rad", which + " camber stiffness", d.C_gamma);
 }
 

@@ -11,9 +11,11 @@
 
 namespace bikegen::tyre {
 
+// No default values here: tyre/tyre_parameters.hpp declares the bicycle tyre's
+// (data::at_static_load); zero stiffness parts switch a term off.
 struct LinearForceLawDefaults {
-  double k_vertical = 120e3;   // vertical stiffness [N/m]
-  double c_vertical = 4000.0;  // vertical damping [N s/m]
+  double k_vertical = 0.0;     // vertical stiffness [N/m]
+  double c_vertical = 0.0;     // vertical damping [N s/m]
   double C_kappa = 0.0;        // longitudinal slip stiffness, constant part [N]
   double C_kappa_load = 0.0;   // longitudinal slip stiffness per unit load [-]
   double C_alpha = 0.0;        // cornering stiffness, constant part [N/rad]

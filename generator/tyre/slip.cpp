@@ -1,6 +1,7 @@
 #include "tyre/slip.hpp"
 
 #include "core/nonsmooth.hpp"
+#include "tyre/tyre_parameters.hpp"
 
 namespace bikegen::tyre {
 
@@ -82,8 +83,11 @@ std::unique_ptr<SlipModel> make_slip(SymbolRegistry& reg, const std::string& suf
                                      SlipVariant variant, const SlipDefaults& d, const SlipStates& states) {
   if (variant == SlipVariant::kRelaxation) {
     // Sequenced: the registry's order is the parameter table's order.
-    const ex sk = reg.parameter("sk" + suf, "m", which + " longitudinal relaxation length", d.sigma_kappa);
-    const ex sa = reg.parameter("sa" + suf, "m", which + " lateral relaxation length", d.sigma_alpha);
+    // Units and descriptions as the tyre data file's sigma_kappa, sigma_alpha.
+    const ParameterFact& fk = data::fact(data::kSigmaKappa);
+    const ParameterFact& fa = data::fact(data::kSigmaAlpha);
+    const ex sk = reg.parameter("sk" + suf, fk.unit, which + " " + fk.description, d.sigma_kappa);
+    const ex sa = reg.parameter("sa" + suf, fa.unit, which + " " + fa.description, d.sigma_alpha);
     return std::make_unique<RelaxedSlip>(sk, sa, states);
   }
   const ex eps = reg.parameter("eps" + suf, "m/s", which + " slip regularisation speed, eq. (18)", d.epsilon);

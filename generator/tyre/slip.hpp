@@ -31,10 +31,12 @@ struct SlipStates {
 };
 SlipStates declare_slip_states(SymbolRegistry& reg, const std::string& suffix, const std::string& which);
 
+// The relaxation lengths have no default here: tyre/tyre_parameters.hpp declares the
+// bicycle tyre's (data::at_static_load). eps is this module's own regularisation.
 struct SlipDefaults {
   double epsilon = 0.01;      // regularisation of eq. (18) [m/s]   (variants a, b)
-  double sigma_kappa = 0.25;  // longitudinal relaxation length [m]  (variant c)
-  double sigma_alpha = 0.25;  // lateral relaxation length [m]       (variant c)
+  double sigma_kappa = 0.0;   // longitudinal relaxation length [m]  (variant c)
+  double sigma_alpha = 0.0;   // lateral relaxation length [m]       (variant c)
 };
 
 // The force law's slip stiffnesses at zero slip and zero load: the relaxation springs'

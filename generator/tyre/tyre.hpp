@@ -48,9 +48,10 @@ class Tyre {
   std::shared_ptr<const ForceLaw> force_law_;
 };
 
-// Default values of the wheel paper's tyre: a knife edge with the linear law.
+// Default values of the wheel paper's tyre: a knife edge with the linear law (the bicycle
+// tyre's: tyre_parameters.hpp, data::at_static_load).
 struct KnifeEdgeLinearDefaults {
-  double radius = 0.3;
+  double radius = 0.0;
   LinearForceLawDefaults force_law;
   SlipDefaults slip;
 };

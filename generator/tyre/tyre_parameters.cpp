@@ -1,0 +1,78 @@
+#include "tyre/tyre_parameters.hpp"
+
+#include <array>
+
+namespace bikegen::tyre::data {
+
+namespace {
+
+// Each fact is written at its enum index, so the table cannot drift from the enum.
+constexpr std::array<ParameterFact, kCount> make_facts() {
+  std::array<ParameterFact, kCount> f{};
+  f[kKz] = {"kz", "N/m", "vertical stiffness", 120e3, "kick-plate model, a guess there"};
+  f[kCz] = {"cz", "N*s/m", "vertical damping", 4000.0, "kick-plate model, a guess there"};
+  f[kCaPerLoad] = {"Ca_per_load", "1/rad", "cornering stiffness per unit vertical load", 11.46,
+                   "Dressel 2013: 8.6 to 20 /rad"};
+  f[kCkPerLoad] = {"Ck_per_load", "-", "longitudinal slip stiffness per unit vertical load", 11.46,
+                   "brush model: equal to cornering"};
+  f[kCgPerLoad] = {"Cg_per_load", "1/rad", "camber stiffness per unit vertical load", 0.573,
+                   "Dressel 2013: 0.43 to 0.86 /rad"};
+  f[kSigmaAlpha] = {"sigma_alpha", "m", "lateral relaxation length", 0.25, "measured 0.2 to 0.3 m"};
+  f[kSigmaKappa] = {"sigma_kappa", "m", "longitudinal relaxation length", 0.25, "taken equal to the lateral"};
+  f[kLoadDependent] = {"load_dependent", "-",
+                       "0: stiffnesses are constants, the per-load values times the wheel's static load; "
+                       "1: they scale with the instantaneous load",
+                       0.0, "0 is the wheel paper's form"};
+  return f;
+}
+
+constexpr std::array<ParameterFact, kCount> kFacts = make_facts();
+
+constexpr bool all_declared() {
+  for (const auto& f : kFacts)
+    if (f.name == nullptr) return false;
+  return true;
+}
+static_assert(all_declared(), "every tyre field needs its fact");
+
+}  // namespace
+
+const ParameterFact& fact(Field f) { return kFacts.at(static_cast<std::size_t>(f)); }
+
+KnifeEdgeLinearDefaults at_static_load(double radius, double load) {
+  KnifeEdgeLinearDefaults d;
+  d.radius = radius;
+  d.force_law.k_vertical = value(kKz);
+  d.force_law.c_vertical = value(kCz);
+  d.force_law.C_alpha = value(kCaPerLoad) * load;
+  d.force_law.C_kappa = value(kCkPerLoad) * load;
+  d.force_law.C_gamma = value(kCgPerLoad) * load;
+  d.slip.sigma_alpha = value(kSigmaAlpha);
+  d.slip.sigma_kappa = value(kSigmaKappa);
+  return d;
+}
+
+ParameterTable table() {
+  ParameterTable t;
+  t.prefix = "bicycle_tyre";
+  t.title = "Bicycle tyre data (the fields of the tyre data file)";
+  t.source_file = "generator/tyre/tyre_parameters.cpp";
+  t.notes = {
+      "The fields of the tyred bicycle's tyre data file (name = value lines; a field without suffix "
+      "applies to both wheels, with the suffix R or F to one of them) and their defaults. With "
+      "load_dependent = 0 the model's constant stiffnesses CaR, CkR (likewise F) are the per-load "
+      "values times the wheel's static load; with 1 the per-load values are CanR, CknR and the "
+      "constant parts are zero. The camber stiffness CgR is the per-load value times the static "
+      "load in both. README.md, \"Tyre parameters\", gives the sources.",
+  };
+  t.entries.assign(kFacts.begin(), kFacts.end());
+  t.data_file = "bicycle_tyre_default.txt";
+  t.data_file_notes = {
+      "Tyre data for bikesim's tyred bicycle (bicycle_relax). Format: name = value, one field a",
+      "line; a field without suffix applies to both wheels, suffix R or F to one of them.",
+      "These are the built-in defaults; README.md, \"Tyre parameters\", gives the sources.",
+  };
+  return t;
+}
+
+}  // namespace bikegen::tyre::data

@@ -10,3 +10,8 @@ foreach(f ${model_files})
   list(APPEND BIKEDYN_MODELS ${name})
 endforeach()
 set(BIKEDYN_MODELS ${BIKEDYN_MODELS} PARENT_SCOPE)
+
+# Parameter facts declared once in the generator (the benchmark bicycle's parameters, the
+# bicycle tyre's data file fields), as plain C99 headers: header only, nothing to link.
+add_library(bikedyn_parameter_tables INTERFACE)
+target_include_directories(bikedyn_parameter_tables INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/parameter_tables)

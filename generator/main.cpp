@@ -183,6 +183,13 @@ int main(int argc, char** argv) {
             def.bake ? fmt::format(", baked {:7.3f} s", t_baked) : std::string(), kernels.size(),
             total_ops(kernels), def.bake ? fmt::format(" ({} baked)", total_ops(baked)) : std::string());
     }
+    // The shared parameter tables, with every regular run: they are cheap, and a run for
+    // some models only still leaves a complete generated/ behind.
+    const auto tables =
+        codegen::emit_parameter_tables(models::parameter_tables(), codegen::EmitOptions{templates, out_dir});
+    if (!quiet)
+      std::cout << fmt::format("{:<16} {} files in {}/\n", "parameter tables", tables.size(),
+                               codegen::kParameterTablesFolder);
   } catch (const std::exception& e) {
     std::cerr << "bikegen: " << e.what() << "\n";
     return 1;

@@ -3,6 +3,7 @@
 
 #include "codegen/kernel.hpp"
 #include "core/model.hpp"
+#include "core/parameter_table.hpp"
 
 #include <filesystem>
 #include <map>
@@ -31,6 +32,14 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
                         const std::vector<GeneratedKernel>& runtime_counterpart,
                         const std::vector<GeneratedKernel>& baked_counterpart,
                         const std::string& parameter_mode, const EmitOptions& opt);
+
+// Folder under the output folder that holds the parameter tables.
+inline constexpr const char* kParameterTablesFolder = "parameter_tables";
+
+// Writes each table as <output_dir>/parameter_tables/<prefix>_parameters.h (plain C99,
+// header only) and, where it documents one, its data file of defaults beside it; removes
+// any other file from that folder. Returns the names of the files written.
+std::vector<std::string> emit_parameter_tables(const std::vector<ParameterTable>& tables, const EmitOptions& opt);
 
 std::string tools_version_string();
 std::string c_string_escape(const std::string& s);

@@ -103,10 +103,13 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
   const tyre::Tyre tyre_F = tyre::knife_edge_linear_tyre(
       R, "F", "front", variant,
       tyre::data::at_static_load(value(benchmark::kRF), benchmark::front_static_load()), stF, rF);
-  const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", value(benchmark::kXB));
-  const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", value(benchmark::kZB));
-  const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", value(benchmark::kXB));
-  const ex zP = R.parameter("zP", "m", "rider-head point for motion cueing, z (benchmark axes)", value(benchmark::kZB) - 0.7);
+  // The saddle and the rider's head default to the rear frame's centre of mass (the head
+  // 0.7 m above it).
+  const double xB0 = value(benchmark::kXB), zB0 = value(benchmark::kZB);
+  const ex xS = R.parameter("xS", "m", "saddle point (lateral force), x (benchmark axes)", xB0);
+  const ex zS = R.parameter("zS", "m", "saddle point (lateral force), z (benchmark axes)", zB0);
+  const ex xP = R.parameter("xP", "m", "rider-head point for motion cueing, x (benchmark axes)", xB0);
+  const ex zP = R.parameter("zP", "m", "rider-head point for motion cueing, z (benchmark axes)", zB0 - 0.7);
 
   // ---- Kinematics ------------------------------------------------------------------------
   const Vec3 omega_B(wx, wy, wz);

@@ -1,5 +1,8 @@
 #include "models/models.hpp"
 
+#include "models/benchmark_parameters.hpp"
+#include "tyre/tyre_parameters.hpp"
+
 namespace bikegen::models {
 
 const std::vector<CatalogueEntry>& catalogue() {
@@ -11,6 +14,11 @@ const std::vector<CatalogueEntry>& catalogue() {
       {"bicycle_relax", make_bicycle_relax},
   };
   return entries;
+}
+
+const std::vector<ParameterTable>& parameter_tables() {
+  static const std::vector<ParameterTable> tables{benchmark::table(), tyre::data::table()};
+  return tables;
 }
 
 }  // namespace bikegen::models

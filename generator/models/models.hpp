@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/model.hpp"
+#include "core/parameter_table.hpp"
 
 #include <functional>
 #include <string>
@@ -16,6 +17,9 @@ struct CatalogueEntry {
 };
 
 const std::vector<CatalogueEntry>& catalogue();
+
+// Parameter facts shared by several models and the runtime, emitted as C tables.
+const std::vector<ParameterTable>& parameter_tables();
 
 ModelDefinition make_wheel_vcx();
 ModelDefinition make_wheel_vax();

@@ -10,8 +10,14 @@ add_library(bikegen_lib STATIC
   codegen/c_printer.cpp
   codegen/kernel.cpp
   codegen/emitter.cpp
+  tyre/contact_geometry.cpp
+  tyre/knife_edge.cpp
+  tyre/slip.cpp
+  tyre/linear_force_law.cpp
   tyre/tyre.cpp
+  tyre/tyre_parameters.cpp
   models/models.cpp
+  models/benchmark_parameters.cpp
   models/wheel.cpp
   models/whipple.cpp
   models/bicycle.cpp

@@ -1,0 +1,41 @@
+#include "tyre/linear_force_law.hpp"
+
+#include "core/nonsmooth.hpp"
+#include "tyre/tyre_parameters.hpp"
+
+namespace bikegen::tyre {
+
+LinearForceLaw::LinearForceLaw(SymbolRegistry& reg, const std::string& suf, const std::string& which,
+                               const LinearForceLawDefaults& d) {
+  // One statement each: the registry's order is the parameter table's order.
+  // Units and descriptions shared with the tyre data file's fields come from its table.
+  const ParameterFact& kz = data::fact(data::kKz);
+  const ParameterFact& cz = data::fact(data::kCz);
+  const ParameterFact& ck_per_load = data::fact(data::kCkPerLoad);
+  const ParameterFact& ca_per_load = data::fact(data::kCaPerLoad);
+  k_vertical_ = reg.parameter("kz" + suf, kz.unit, which + " tyre " + kz.description, d.k_vertical);
+  c_vertical_ = reg.parameter("cz" + suf, cz.unit, which + " tyre " + cz.description, d.c_vertical);
+  C_kappa_ = reg.parameter("Ck" + suf, "N", which + " longitudinal slip stiffness, constant part", d.C_kappa);
+  C_kappa_load_ = reg.parameter("Ckn" + suf, ck_per_load.unit, which + " " + ck_per_load.description, d.C_kappa_load);
+  C_alpha_ = reg.parameter("Ca" + suf, "N/rad", which + " cornering stiffness, constant part", d.C_alpha);
+  C_alpha_load_ = reg.parameter("Can" + suf, ca_per_load.unit, which + " " + ca_per_load.description, d.C_alpha_load);
+  C_gamma_ = reg.parameter("Cg" + suf, "N/rad", which + " camber stiffness", d.C_gamma);
+}
+
+NormalContact LinearForceLaw::normal(const ContactKinematics& k) const {
+  NormalContact n;
+  const ex penetration = -k.height;
+  // 1 while the tyre touches the road, 0 in the air: no horizontal force without contact.
+  n.in_contact = nstep(penetration);
+  n.Fz = n.in_contact * nramp(k_vertical_ * penetration - c_vertical_ * k.height_rate);
+  n.spring_energy = GiNaC::numeric(1, 2) * k_vertical_ * pow(nramp(penetration), 2);
+  return n;
+}
+
+HorizontalForces LinearForceLaw::horizontal(const NormalContact& n, const SlipQuantities& s) const {
+  const ex Ck = C_kappa_ + C_kappa_load_ * n.Fz;
+  const ex Ca = C_alpha_ + C_alpha_load_ * n.Fz;
+  return {n.in_contact * Ck * s.kappa, n.in_contact * (Ca * s.alpha + C_gamma_ * s.camber)};
+}
+
+}  // namespace bikegen::tyre

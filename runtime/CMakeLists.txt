@@ -22,7 +22,12 @@ foreach(m ${BIKEDYN_MODELS})
   target_link_libraries(bikedyn_models INTERFACE bikedyn_model_${m})
 endforeach()
 
-add_executable(bikesim cli/bikesim.cpp cli/wheel_commands.cpp cli/bicycle_commands.cpp cli/whipple_commands.cpp)
+# bikesim: the command line, with each vehicle's commands from its own folder
+# (bikedyn/vehicles/<vehicle>/<vehicle>_commands.cpp, self-registering; see cli/command_registry.hpp).
+file(GLOB vehicle_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bikedyn/vehicles/*/*_commands.cpp)
+list(SORT vehicle_commands)
+add_executable(bikesim cli/bikesim.cpp cli/command_registry.cpp cli/validation.cpp ${vehicle_commands})
+target_include_directories(bikesim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(bikesim PRIVATE bikedyn_runtime bikedyn_models CLI11::CLI11)
 bikedyn_warnings(bikesim)
 target_compile_definitions(bikesim PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")

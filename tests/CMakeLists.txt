@@ -50,7 +50,9 @@ add_test(NAME bikegen_bakes_a_parameter_file
                  -DBICYCLE=${CMAKE_SOURCE_DIR}/runtime/data/bicycles/CrescendoBenchmark.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bake_test -P ${CMAKE_CURRENT_SOURCE_DIR}/bake_parameter_set.cmake)
 
-# Bad input on the command line.
+# Bad input on the command line: the table of cases, each refused by name, earlier results
+# untouched (tests/cli/bad_input.cmake; the report lists every case and its verdict).
 add_test(NAME bikesim_refuses_bad_input
-         COMMAND ${CMAKE_COMMAND} -DBIKESIM=$<TARGET_FILE:bikesim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_errors
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)
+         COMMAND ${CMAKE_COMMAND} -DBIKESIM=$<TARGET_FILE:bikesim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
+                 -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/bad_input_report.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)

@@ -5,6 +5,7 @@
 #include "bikedyn/core/model_info.hpp"
 #include "bikedyn/io/parameters.hpp"
 #include "bikedyn/integrate/simulator.hpp"
+#include "validation.hpp"
 
 #include <fmt/format.h>
 
@@ -32,16 +33,10 @@ ParameterOrigins apply_overrides(const std::string& file, const std::vector<std:
     const auto eq = o.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("--param expects name=value, got '" + o + "'");
     const std::string name = o.substr(0, eq);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(o.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != o.size() - eq - 1 || !std::isfinite(v))
-      throw std::invalid_argument("--param " + name + ": '" + o.substr(eq + 1) + "' is not a finite number");
-    const int i = ModelInfo<Model>::p(name);
+    const int i = ModelInfo<Model>::p(name);  // an unknown name is an error that lists the names
+    if (origin[i].rfind("--param ", 0) == 0)
+      throw std::invalid_argument("--param " + name + " is given twice ('" + origin[i].substr(8) + "' and '" + o + "')");
+    const double v = parse_number(o.substr(eq + 1), "--param " + name);
     p[i] = v;
     origin[i] = "--param " + o;
   }
@@ -60,6 +55,17 @@ void require(const double* p, const ParameterOrigins& origin, const std::string&
                                             Model::p_descriptions()[i], Model::p_units()[i]));
 }
 
+// Checks a parameter against a range; the message names the field, its origin, the range
+// and the parameter's description.
+template <class Model>
+void require_in(const double* p, const ParameterOrigins& origin, const std::string& name, const Range& r) {
+  const int i = ModelInfo<Model>::p(name);
+  if (!r.contains(p[i]))
+    throw std::invalid_argument(fmt::format("parameter '{}' = {} (from {}) is out of range: expected {} ({} [{}])", name,
+                                            p[i], origin[i], r.describe(), Model::p_descriptions()[i],
+                                            Model::p_units()[i]));
+}
+
 // A user limit "name<value" (stop when the output falls below value) or "name>value"
 // (stop when it rises above), on any output of the model.
 template <class Model>
@@ -69,15 +75,7 @@ StopCondition parse_stop(const std::string& s) {
     throw std::invalid_argument("--stop expects output<value or output>value, got '" + s + "'");
   const std::string name = s.substr(0, k);
   ModelInfo<Model>::output(name);  // an unknown output is an error that lists the outputs
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s.substr(k + 1), &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() - k - 1 || !std::isfinite(v))
-    throw std::invalid_argument("--stop " + s + ": '" + s.substr(k + 1) + "' is not a finite number");
+  const double v = parse_number(s.substr(k + 1), "--stop " + s);
   return {name, v, s[k] == '<' ? -1 : +1, "user limit " + s};
 }
 

@@ -221,13 +221,15 @@ class CvodeIntegrator {
     prepare(x0, t0, breakpoints.empty() ? t_end : breakpoints[0]);
     std::string why;
     if (!record(r, t0, y_.data(), &why)) return finish(StopKind::kSolverFailure, "the initial state: " + why);
-    // A stop condition already true at the start would never be crossed: say so.
+    // A stop condition already true at the start would never be crossed, and the run would
+    // go on past the limit it was asked to respect: refuse it.
     for (const auto& [index, stop] : stops_) {
       const double v = index < kNout ? y_out_[index] : rec_[index - kNout];
       const bool beyond = stop.direction < 0 ? v < stop.threshold : stop.direction > 0 ? v > stop.threshold : false;
       if (beyond)
-        return finish(StopKind::kCondition, stop.reason + " holds already at the start (" + stop.output + " = " +
-                                                std::to_string(v) + ")");
+        throw std::invalid_argument(stop.reason + " holds already at the start: " + stop.output + " = " +
+                                    std::to_string(v) + " is " + (stop.direction < 0 ? "below " : "above ") +
+                                    std::to_string(stop.threshold));
     }
     for (long k = 1;; ++k) {
       const double t_out = std::min(t0 + static_cast<double>(k) * dt_out, t_end);

@@ -1,7 +1,8 @@
 // bikesim simulate euler-disc: the single tyred wheel rolling slowly enough to fall and
 // spin like a coin on a table (the wheel paper's Figure 4 case).
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "common.hpp"
+#include "validation.hpp"
 #include "bikedyn/io/plot.hpp"
 #include "bikedyn/vehicles/wheel/wheel.hpp"
 
@@ -43,6 +44,18 @@ void validate_wheel_parameters(const double* p, const ParameterOrigins& origin) 
     const std::string n = Model::p_names()[i];
     if (n == "eps" || n == "sk" || n == "sa") require<Model>(p, origin, n, true);
   }
+  // A wheel, not a speck or a planet: a radius of 1e-9 m makes the tyre's time scales
+  // vanish and the integration hang.
+  require_in<Model>(p, origin, "r", {0.01, 5.0, "m"});
+  const int ir = ModelInfo<Model>::p("r"), im = ModelInfo<Model>::p("m"), ig = ModelInfo<Model>::p("g"),
+            ikz = ModelInfo<Model>::p("kz");
+  const double deflection = p[im] * p[ig] / p[ikz];
+  if (!(deflection < 0.25 * p[ir]))
+    throw std::invalid_argument(fmt::format(
+        "parameter kz = {} N/m (from {}) is too soft: the wheel's own weight would compress the tyre by {:.3g} m, more "
+        "than a quarter of the radius r = {} m; expected kz > {:.3g} N/m",
+        p[ikz], origin[ikz], deflection, p[ir], 4.0 * p[im] * p[ig] / p[ir]));
+  require_in<Model>(p, origin, "kz", {1.0, 1e12, "N/m"});
   const int ixx = ModelInfo<Model>::p("Ixx"), iyy = ModelInfo<Model>::p("Iyy");
   if (p[iyy] > 2 * p[ixx])
     throw std::invalid_argument(fmt::format(
@@ -65,6 +78,7 @@ int run_euler_disc(const EulerDiscOptions& o) {
     so.method = SolverOptions::Method::kAdams;
     so.iteration = SolverOptions::Iteration::kFixedPoint;
   }
+  check_samples(0.0, o.t_end, o.dt, Sim::kMaxSamples);
   Sim sim(p, so);
   sim.add_stop({"sin_theta", o.flat, -1, "the wheel lies nearly flat"});
   for (const auto& s : o.stops) sim.add_stop(parse_stop<Model>(s));
@@ -107,39 +121,42 @@ int run_euler_disc(const EulerDiscOptions& o) {
   return r.ok() ? 0 : 1;
 }
 
-}  // namespace
-
-void add_wheel_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+void add_wheel_commands(CommandContext& ctx) {
   auto o = std::make_shared<EulerDiscOptions>();
-  CLI::App* c = simulate.add_subcommand(
+  CLI::App* c = ctx.simulate.add_subcommand(
       "euler-disc",
       "A single tyred wheel started rolling slowly: it falls and spins down like a coin on a "
       "table (the wheel paper's Figure 4). Writes CSV and a PNG of v_ax and v_cx.");
   c->add_option("--slip", o->slip, "slip normalisation: vcx (contact-point speed), vax (wheel-centre speed), relax (relaxation)")
       ->check(CLI::IsMember({"vcx", "vax", "relax"}))
       ->capture_default_str();
-  c->add_option("--speed", o->start.speed, "initial forward speed [m/s]")->capture_default_str();
-  c->add_option("--lean", o->start.lean_deg, "initial lean from vertical [deg]")->capture_default_str();
-  c->add_option("--heading", o->start.heading_deg, "initial heading [deg]")->capture_default_str();
-  c->add_option("--t-end", o->t_end, "end time [s]")->capture_default_str();
-  c->add_option("--dt", o->dt, "output interval [s]")->capture_default_str();
-  c->add_option("--flat", o->flat, "stop when sin(theta) = |n x e_s| falls below this")->capture_default_str();
-  c->add_option("--rtol", o->rtol, "CVODE relative tolerance")->capture_default_str();
-  c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
+  add_number(c, "--speed", o->start.speed, kRollingSpeed, "initial forward speed")->capture_default_str();
+  add_number(c, "--lean", o->start.lean_deg, kLeanDeg, "initial lean from vertical")->capture_default_str();
+  add_number(c, "--heading", o->start.heading_deg, kHeadingDeg, "initial heading")->capture_default_str();
+  add_number(c, "--t-end", o->t_end, kEndTime, "end time")->capture_default_str();
+  add_number(c, "--dt", o->dt, kOutputStep, "output interval")->capture_default_str();
+  add_number(c, "--flat", o->flat, {0.0, 1.0, "", true, true}, "stop when sin(theta) = |n x e_s| falls below this")
+      ->capture_default_str();
+  add_number(c, "--rtol", o->rtol, kRelativeTolerance, "CVODE relative tolerance")->capture_default_str();
+  add_number(c, "--atol", o->atol, kAbsoluteTolerance, "CVODE absolute tolerance")->capture_default_str();
   c->add_flag("--fd-jacobian", o->fd_jacobian, "use CVODE's difference-quotient Jacobian instead of the generated one");
   c->add_flag("--nonstiff", o->nonstiff,
               "integrate with CVODE's Adams method and fixed-point iteration (no Jacobian), whose steps the "
               "stiffness limits, instead of BDF with Newton");
-  c->add_option("--stop", o->stops, "user limit on any output: name<value or name>value (repeatable)");
-  c->add_option("--params", o->params_file, "parameter file (name = value lines)");
-  c->add_option("-p,--param", o->params, "override a parameter: name=value (repeatable)");
+  add_repeatable(c, "--stop", o->stops, "user limit on any output: name<value or name>value (repeatable)");
+  add_input_file(c, "--params", o->params_file, "parameter file (name = value lines)");
+  add_repeatable(c, "-p,--param", o->params, "override a parameter: name=value (repeatable)");
   c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   c->add_flag("!--no-plot", o->plot, "skip the PNG plot");
-  actions.push_back({c, [o]() {
-                       if (o->slip == "vcx") return run_euler_disc<models::WheelVcx>(*o);
-                       if (o->slip == "vax") return run_euler_disc<models::WheelVax>(*o);
-                       return run_euler_disc<models::WheelRelax>(*o);
-                     }});
+  ctx.add(c, [o]() {
+    if (o->slip == "vcx") return run_euler_disc<models::WheelVcx>(*o);
+    if (o->slip == "vax") return run_euler_disc<models::WheelVax>(*o);
+    return run_euler_disc<models::WheelRelax>(*o);
+  });
 }
+
+}  // namespace
+
+BIKESIM_COMMANDS(wheel, add_wheel_commands);
 
 }  // namespace bikedyn::cli

@@ -3,8 +3,10 @@
 #include "bikedyn/vehicles/bicycle/bicycle_identify.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle_scenarios.hpp"
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "common.hpp"
+#include "validation.hpp"
+#include "bikedyn/vehicles/whipple/whipple_commands.hpp"
 #include "bikedyn/io/plot.hpp"
 
 #include "bicycle_relax.hpp"
@@ -37,27 +39,54 @@ struct BicycleSource {
   BikeSystem::Params parameters() const {
     BikeSystem::Params p = bicycle_model_parameters<Bike>(bicycle(), tyres());
     ParameterOrigins origin = apply_overrides<Bike>("", params, p.data());
-    for (int i = 0; i < Bike::kNp; ++i)
-      if (origin[i] == "default") origin[i] = bicycle_file.empty() ? "the benchmark or tyre defaults" : bicycle_file;
+    // Name where each value came from: the bicycle (file or benchmark), the tyres (file or
+    // defaults, scaled by --stiffness), or the model's own defaults (saddle and head points).
+    const std::string tyre_origin = (tyre_file.empty() ? std::string("the default tyres") : tyre_file) +
+                                    (stiffness != 1.0 ? fmt::format(" scaled by --stiffness {}", stiffness) : "");
+    for (int i = 0; i < Bike::kNp; ++i) {
+      if (origin[i] != "default") continue;
+      bool bicycle_field = false;
+      for (const char* n : BicycleParameters::names()) bicycle_field |= std::string(n) == Bike::p_names()[i];
+      origin[i] = bicycle_field ? (bicycle_file.empty() ? std::string("the benchmark bicycle") : bicycle_file)
+                                : tyre_origin;
+    }
     // Overrides are checked as a bicycle file is, and the tyres for physical sense.
     BicycleParameters b;
     for (const char* n : BicycleParameters::names()) b[n] = p[ModelInfo<Bike>::p(n)];
     validate(b, params.empty() ? bicycle_name() : bicycle_name() + " with --param overrides");
+    const StaticLoads loads = static_loads(b);
     for (const char* s : {"R", "F"}) {
-      for (const char* n : {"kz", "sa", "sk"}) require<Bike>(p.data(), origin, std::string(n) + s, true);
-      for (const char* n : {"cz", "Ck", "Ckn", "Ca", "Can", "Cg"}) require<Bike>(p.data(), origin, std::string(n) + s, false);
+      const std::string S = s;
+      // Vertical stiffness: the static deflection under the wheel's load below a quarter of
+      // its radius (a softer tyre puts the wheel centre far below the road), and no stiffer
+      // than 1e12 N/m, where the steady state stops being resolvable in double precision.
+      require_in<Bike>(p.data(), origin, "kz" + S, {1.0, 1e12, "N/m"});
+      const int ikz = ModelInfo<Bike>::p("kz" + S), ir = ModelInfo<Bike>::p("r" + S);
+      const double load = S == "R" ? loads.rear : loads.front;
+      if (!(load / p[ikz] < 0.25 * p[ir]))
+        throw std::invalid_argument(fmt::format(
+            "parameter kz{} = {} N/m (from {}) is too soft: the static load {:.1f} N would compress the tyre by "
+            "{:.3g} m, more than a quarter of the wheel radius {} m; expected kz{} > {:.3g} N/m",
+            S, p[ikz], origin[ikz], load, load / p[ikz], p[ir], S, 4.0 * load / p[ir]));
+      for (const char* n : {"sa", "sk"}) require_in<Bike>(p.data(), origin, n + S, {1e-4, 10.0, "m"});
+      require_in<Bike>(p.data(), origin, "cz" + S, {0.0, 1e8, "N*s/m"});
+      for (const char* n : {"Ck", "Ca", "Cg"}) require_in<Bike>(p.data(), origin, n + S, {0.0, 1e9, "N or N/rad"});
+      for (const char* n : {"Ckn", "Can"}) require_in<Bike>(p.data(), origin, n + S, {0.0, 1e4, "per unit load"});
+      const int ica = ModelInfo<Bike>::p("Ca" + S), ican = ModelInfo<Bike>::p("Can" + S);
+      if (p[ica] == 0.0 && p[ican] == 0.0)
+        throw std::invalid_argument(fmt::format("parameters Ca{} and Can{} (from {}) are both zero: the tyre would have no "
+                                                "cornering stiffness; expected a positive Ca{} or Can{}",
+                                                S, S, origin[ica], S, S));
     }
     return p;
   }
   void add_options(CLI::App* c) {
-    c->add_option("--bicycle", bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
-        ->check(CLI::ExistingFile);
-    c->add_option("--tyres", tyre_file, "tyre data file (default: the values of runtime/data/tyres/bicycle_default.txt)")
-        ->check(CLI::ExistingFile);
-    c->add_option("--stiffness", stiffness,
-                  "scale tyre stiffnesses by this factor and relaxation lengths by its inverse (towards no slip)")
+    add_input_file(c, "--bicycle", bicycle_file, "BicycleParameters file (default: the benchmark bicycle)");
+    add_input_file(c, "--tyres", tyre_file, "tyre data file (default: the values of runtime/data/tyres/bicycle_default.txt)");
+    add_number(c, "--stiffness", stiffness, {1e-3, 1e6, ""},
+               "scale tyre stiffnesses by this factor and relaxation lengths by its inverse (towards no slip)")
         ->capture_default_str();
-    c->add_option("-p,--param", params, "override a model parameter: name=value (repeatable)");
+    add_repeatable(c, "-p,--param", params, "override a model parameter: name=value (repeatable)");
   }
 };
 
@@ -90,14 +119,12 @@ InputPulse parse_pulse(const std::string& s) {
   InputPulse p;
   p.input = parts[0];
   ModelInfo<Bike>::input(p.input);  // validates the name
-  try {
-    p.amplitude = std::stod(parts[1]);
-    p.start = std::stod(parts[2]);
-    p.duration = std::stod(parts[3]);
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--pulse '" + s + "': amplitude, start and duration must be numbers");
-  }
-  if (!(p.duration > 0)) throw std::invalid_argument("--pulse '" + s + "': duration must be positive");
+  p.amplitude = parse_number(parts[1], "--pulse " + s + ": amplitude");
+  p.start = parse_number(parts[2], "--pulse " + s + ": start");
+  p.duration = parse_number(parts[3], "--pulse " + s + ": duration");
+  require_in("--pulse " + s + ": amplitude", p.amplitude, {-1e4, 1e4, "N or N m"});
+  require_in("--pulse " + s + ": start", p.start, {0.0, kEndTime.hi, "s"});
+  require_in("--pulse " + s + ": duration", p.duration, {0.0, kEndTime.hi, "s", true});
   return p;
 }
 
@@ -110,12 +137,26 @@ int run_simulate(const SimulateOptions& o) {
       found = true;
     }
   if (!found) throw std::invalid_argument("unknown preset '" + o.preset + "'");
-  if (o.speed > 0) sc.speed = o.speed;
-  if (o.t_end > 0) sc.t_end = o.t_end;
+  // Explicit values replace the preset's, and say so (the validators have refused 0,
+  // negative and non-finite values already).
+  if (o.speed > 0) {
+    std::cout << fmt::format("  speed {} m/s (given; the preset's is {} m/s)\n", o.speed, sc.speed);
+    sc.speed = o.speed;
+  }
+  if (o.t_end > 0) {
+    std::cout << fmt::format("  end time {} s (given; the preset's is {} s)\n", o.t_end, sc.t_end);
+    sc.t_end = o.t_end;
+  }
   if (!o.pulses.empty()) {
+    std::cout << "  pulses given replace the preset's\n";
     sc.pulses.clear();
     for (const auto& s : o.pulses) sc.pulses.push_back(parse_pulse(s));
   }
+  for (const auto& pulse : sc.pulses)
+    if (pulse.start >= sc.t_end)
+      throw std::invalid_argument(fmt::format("--pulse {}: starts at {} s, at or after the end time {} s", pulse.input,
+                                              pulse.start, sc.t_end));
+  check_samples(0.0, sc.t_end, sc.dt, BikeSim::kMaxSamples);
   SolverOptions so;
   so.rtol = 1e-8;
   so.atol = 1e-10;
@@ -218,8 +259,7 @@ struct EigOptions {
 };
 
 int run_eig(const EigOptions& o) {
-  if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
-    throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
+  check_speed_sweep(o.v_min, o.v_max, o.dv, 100001);
   if (o.model == "no-slip")
     return run_no_slip_eig({o.src.bicycle_file, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
   BikeSystem sim(o.src.parameters());
@@ -388,6 +428,11 @@ struct IdentifyCommand {
 };
 
 int run_identify(const IdentifyCommand& o) {
+  check_speed_sweep(o.v_min, o.v_max, o.dv, 1000);
+  if (!(o.id.t_end > 0.6 + o.id.settle + 1.0))
+    throw std::invalid_argument(fmt::format("identify: --t-end {} s leaves no window to fit after the pulse (0.5-0.6 s) "
+                                            "and --settle {} s; expected --t-end > {} s",
+                                            o.id.t_end, o.id.settle, 1.6 + o.id.settle));
   BikeSim sim(o.src.parameters());
   std::cout << fmt::format(
       "Eigenvalues identified from time responses by fitting eq. (19), bicycle with tyres ({})\n"
@@ -450,9 +495,9 @@ int run_identify(const IdentifyCommand& o) {
   return 0;
 }
 
-}  // namespace
-
-void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+void add_bicycle_commands(CommandContext& ctx) {
+  CLI::App& app = ctx.app;
+  CLI::App& simulate = ctx.simulate;
   {
     auto o = std::make_shared<SimulateOptions>();
     std::string presets;
@@ -464,14 +509,14 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
     std::vector<std::string> names;
     for (const auto& p : bicycle_presets()) names.push_back(p.name);
     c->add_option("--preset", o->preset, "scenario")->check(CLI::IsMember(names))->capture_default_str();
-    c->add_option("--speed", o->speed, "forward speed [m/s] (overrides the preset's)");
-    c->add_option("--pulse", o->pulses,
+    add_number(c, "--speed", o->speed, kBicycleSpeed, "forward speed (replaces the preset's)");
+    add_repeatable(c, "--pulse", o->pulses,
                   "input pulse input:amplitude:start:duration, inputs T_steer [N m], F_saddle [N], T_drive [N m] "
                   "(replaces the preset's; repeatable)");
-    c->add_option("--t-end", o->t_end, "end time [s] (overrides the preset's)");
+    add_number(c, "--t-end", o->t_end, kEndTime, "end time (replaces the preset's)");
     c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
-    actions.push_back({c, [o]() { return run_simulate(*o); }});
+    ctx.add(c, [o]() { return run_simulate(*o); });
   }
   {
     auto o = std::make_shared<IdentifyCommand>();
@@ -479,16 +524,19 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
         "identify", "Eigenvalues of the bicycle with tyres identified from simulated saddle-pulse responses by "
                     "fitting exponentials (eq. 19 of the wheel paper), beside the exact linearisation's.");
     o->src.add_options(c);
-    c->add_option("--v-min", o->v_min, "lowest speed [m/s]")->capture_default_str();
-    c->add_option("--v-max", o->v_max, "highest speed [m/s]")->capture_default_str();
-    c->add_option("--dv", o->dv, "speed step [m/s]")->capture_default_str();
-    c->add_option("--pulse", o->id.pulse, "saddle force of the 0.1 s pulse [N]")->capture_default_str();
-    c->add_option("--settle", o->id.settle, "start of the fitted window after the pulse [s]")->capture_default_str();
-    c->add_option("--t-end", o->id.t_end, "end of the simulation [s]")->capture_default_str();
-    c->add_option("--max-roll", o->id.max_roll, "end the window where |roll| exceeds this [rad]")->capture_default_str();
+    // Identification needs a moving bicycle (no steady state at rest) and a pulse that moves it.
+    add_number(c, "--v-min", o->v_min, kBicycleSpeed, "lowest speed")->capture_default_str();
+    add_number(c, "--v-max", o->v_max, kBicycleSpeed, "highest speed")->capture_default_str();
+    add_number(c, "--dv", o->dv, kSpeedStep, "speed step")->capture_default_str();
+    add_number(c, "--pulse", o->id.pulse, {1e-3, 1e3, "N"}, "saddle force of the 0.1 s pulse")->capture_default_str();
+    add_number(c, "--settle", o->id.settle, {0.0, 100.0, "s"}, "start of the fitted window after the pulse")
+        ->capture_default_str();
+    add_number(c, "--t-end", o->id.t_end, {1.0, 600.0, "s"}, "end of the simulation")->capture_default_str();
+    add_number(c, "--max-roll", o->id.max_roll, {0.0, 1.0, "rad", true}, "end the window where |roll| exceeds this")
+        ->capture_default_str();
     c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
-    actions.push_back({c, [o]() { return run_identify(*o); }});
+    ctx.add(c, [o]() { return run_identify(*o); });
   }
   {
     auto o = std::make_shared<SteadyOptions>();
@@ -496,8 +544,8 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
         "steady", "Upright straight running of the bicycle with tyres at a speed: the steady state solved on the "
                   "generated kernels, with its residual, loads and full state vector.");
     o->src.add_options(c);
-    c->add_option("--speed", o->speed, "forward speed [m/s]")->capture_default_str();
-    actions.push_back({c, [o]() { return run_steady(*o); }});
+    add_number(c, "--speed", o->speed, kBicycleSpeed, "forward speed")->capture_default_str();
+    ctx.add(c, [o]() { return run_steady(*o); });
   }
   {
     auto o = std::make_shared<EigOptions>();
@@ -505,9 +553,9 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
         "eig", "Eigenvalues against forward speed of the bicycle with tyres, labelled by mode, with the weave and "
                "capsize speeds located by root finding. Writes CSV and a PNG in the style of the benchmark paper.");
     o->src.add_options(c);
-    c->add_option("--v-min", o->v_min, "lowest speed [m/s]")->capture_default_str();
-    c->add_option("--v-max", o->v_max, "highest speed [m/s]")->capture_default_str();
-    c->add_option("--dv", o->dv, "speed step [m/s]")->capture_default_str();
+    add_number(c, "--v-min", o->v_min, {0.0, 100.0, "m/s", false, true}, "lowest speed")->capture_default_str();
+    add_number(c, "--v-max", o->v_max, kBicycleSpeed, "highest speed")->capture_default_str();
+    add_number(c, "--dv", o->dv, kSpeedStep, "speed step")->capture_default_str();
     c->add_option("--name", o->name, "base name of the output files")->capture_default_str();
     c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("--all-modes", o->all_modes, "plot the tyres' modes too (wide vertical range)");
@@ -517,8 +565,12 @@ void add_bicycle_commands(CLI::App& app, CLI::App& simulate, std::vector<std::pa
         ->check(CLI::IsMember({"tyre", "no-slip", "both"}))
         ->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
-    actions.push_back({c, [o]() { return run_eig(*o); }});
+    ctx.add(c, [o]() { return run_eig(*o); });
   }
 }
+
+}  // namespace
+
+BIKESIM_COMMANDS(bicycle, add_bicycle_commands);
 
 }  // namespace bikedyn::cli

@@ -1,7 +1,9 @@
 // bikesim simulate whipple, and the no-slip bicycle in bikesim eig: the Whipple bicycle of
 // the benchmark (Meijaard et al. 2007) rolling without slip.
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "common.hpp"
+#include "validation.hpp"
+#include "whipple_commands.hpp"
 #include "bikedyn/io/eigen_plot.hpp"
 #include "bikedyn/io/plot.hpp"
 #include "bikedyn/vehicles/whipple/whipple_bicycle.hpp"
@@ -87,6 +89,7 @@ struct SimulateWhippleOptions {
 int run_simulate_whipple(const SimulateWhippleOptions& o) {
   const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
   const WhippleSystem::Params p = whipple_parameters(bicycle);
+  check_samples(0.0, o.t_end, o.dt, WhippleSimulator::kMaxSamples);
   SolverOptions so = whipple_solver_options();
   so.rtol = o.rtol;
   so.atol = o.atol;
@@ -219,8 +222,6 @@ std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_fil
 }
 
 int run_no_slip_eig(const NoSlipEigOptions& o) {
-  if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
-    throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
   const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
   const BenchmarkMatrices bm = whipple_benchmark_matrices(bicycle);
   std::cout << fmt::format("Eigenvalues of the no-slip Whipple bicycle ({}), {} to {} m/s\n",
@@ -324,30 +325,37 @@ int run_no_slip_eig(const NoSlipEigOptions& o) {
   return 0;
 }
 
-void add_whipple_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, Action>>& actions) {
+namespace {
+
+void add_whipple_commands(CommandContext& ctx) {
   auto o = std::make_shared<SimulateWhippleOptions>();
-  CLI::App* c = simulate.add_subcommand(
+  CLI::App* c = ctx.simulate.add_subcommand(
       "whipple",
       "The Whipple bicycle rolling without slip (Meijaard et al. 2007 benchmark), from upright straight running "
       "with a roll-rate perturbation; defaults are the benchmark's Figure 4 case. Compares with the linearised "
       "equations; writes CSV and a PNG of roll rate, steer rate and forward speed.");
-  c->add_option("--bicycle", o->bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
-      ->check(CLI::ExistingFile);
-  c->add_option("--speed", o->start.speed, "forward speed [m/s]")->capture_default_str();
-  c->add_option("--roll", o->start.roll, "initial roll [rad]")->capture_default_str();
-  c->add_option("--steer", o->start.steer, "initial steer [rad]")->capture_default_str();
-  c->add_option("--roll-rate", o->start.roll_rate, "initial roll rate [rad/s]")->capture_default_str();
-  c->add_option("--steer-rate", o->start.steer_rate, "initial steer rate [rad/s]")->capture_default_str();
-  c->add_option("--t-end", o->t_end, "end time [s]")->capture_default_str();
-  c->add_option("--dt", o->dt, "output interval [s]")->capture_default_str();
-  c->add_option("--rtol", o->rtol, "CVODE relative tolerance")->capture_default_str();
-  c->add_option("--atol", o->atol, "CVODE absolute tolerance")->capture_default_str();
+  add_input_file(c, "--bicycle", o->bicycle_file, "BicycleParameters file (default: the benchmark bicycle)");
+  add_number(c, "--speed", o->start.speed, {0.0, 100.0, "m/s"}, "forward speed")->capture_default_str();
+  add_number(c, "--roll", o->start.roll, kAngle, "initial roll")->capture_default_str();
+  add_number(c, "--steer", o->start.steer, kAngle, "initial steer")->capture_default_str();
+  add_number(c, "--roll-rate", o->start.roll_rate, kRate, "initial roll rate")->capture_default_str();
+  add_number(c, "--steer-rate", o->start.steer_rate, kRate, "initial steer rate")->capture_default_str();
+  add_number(c, "--t-end", o->t_end, kEndTime, "end time")->capture_default_str();
+  add_number(c, "--dt", o->dt, kOutputStep, "output interval")->capture_default_str();
+  add_number(c, "--rtol", o->rtol, kRelativeTolerance, "CVODE relative tolerance")->capture_default_str();
+  add_number(c, "--atol", o->atol, kAbsoluteTolerance, "CVODE absolute tolerance")->capture_default_str();
   c->add_flag("--bdf", o->bdf, "CVODE's BDF method instead of Adams-Moulton");
-  c->add_option("--max-roll", o->max_roll_deg, "stop when |roll| exceeds this [deg]")->capture_default_str();
-  c->add_option("--max-steer", o->max_steer_deg, "stop when |steer| exceeds this [deg]")->capture_default_str();
+  add_number(c, "--max-roll", o->max_roll_deg, {0.0, 90.0, "deg", true}, "stop when |roll| exceeds this")
+      ->capture_default_str();
+  add_number(c, "--max-steer", o->max_steer_deg, {0.0, 89.0, "deg", true}, "stop when |steer| exceeds this")
+      ->capture_default_str();
   c->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   c->add_flag("!--no-plot", o->plot, "skip the PNG");
-  actions.push_back({c, [o]() { return run_simulate_whipple(*o); }});
+  ctx.add(c, [o]() { return run_simulate_whipple(*o); });
 }
+
+}  // namespace
+
+BIKESIM_COMMANDS(whipple, add_whipple_commands);
 
 }  // namespace bikedyn::cli

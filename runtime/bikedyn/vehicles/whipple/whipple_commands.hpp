@@ -1,0 +1,26 @@
+// The no-slip bicycle's part of `bikesim eig` (whipple_commands.cpp), which the tyred
+// bicycle's eig command calls for --model no-slip and --model both. Part of bikesim, not of
+// the runtime library.
+#pragma once
+
+#include "bikedyn/io/plot.hpp"
+
+#include <string>
+#include <vector>
+
+namespace bikedyn::cli {
+
+// --model no-slip runs it alone (benchmark-form matrices, table, characteristic speeds,
+// benchmark-style PNG); --model both adds its curves, from no_slip_eigenvalue_series, to the
+// tyre bicycle's plot of the same bicycle.
+struct NoSlipEigOptions {
+  std::string bicycle_file;  // BicycleParameters file; empty: the benchmark bicycle
+  double v_min = 0.0, v_max = 10.0, dv = 0.01;
+  std::string out = "out", name = "eig_bicycle";
+  bool plot = true;
+};
+int run_no_slip_eig(const NoSlipEigOptions& o);
+std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_file, double v_min, double v_max,
+                                                  double dv);
+
+}  // namespace bikedyn::cli

@@ -1,0 +1,167 @@
+# Bad input to bikesim, as a careless or hostile user gives it: every case must exit non-zero,
+# print a message that names the option or field and what was expected (matched below), and
+# leave the earlier results in the output folder untouched. Writes a report, one line a case.
+# Run as: cmake -DBIKESIM=... -DWORK=... -DREPORT=... -P bad_input.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK}/out ${WORK}/a_directory)
+
+# Input files, each wrong in one way.
+file(WRITE ${WORK}/wheel_bad_inertia.txt "m = 2\nIyy = 0.5\n")
+file(WRITE ${WORK}/wheel_hex.txt "m = 0x1p1\n")
+file(WRITE ${WORK}/wheel_unknown.txt "mass = 2\n")
+file(WRITE ${WORK}/wheel_text.txt "m = heavy\n")
+file(WRITE ${WORK}/wheel_twice.txt "m = 2\nm = 3\n")
+file(WRITE ${WORK}/wheel_nan.txt "m = nan\n")
+file(WRITE ${WORK}/empty.txt "")
+file(WRITE ${WORK}/bicycle_missing.txt "w = 1.02\nc = 0.08\n")
+file(WRITE ${WORK}/tyres_bad.txt "kzR = -5\n")
+file(WRITE ${WORK}/tyres_unknown.txt "stiffness = 5\n")
+file(WRITE ${WORK}/tyres_zero_cornering.txt "Ca_per_load = 0\n")
+file(WRITE ${WORK}/tyres_soft.txt "kz = 100\n")
+
+# Earlier results that no failing command may touch.
+set(earlier euler_disc_vcx.csv bicycle_saddle-4.0.csv eig_bicycle.csv whipple.csv identify_bicycle.csv)
+foreach(f ${earlier})
+  file(WRITE ${WORK}/out/${f} "an earlier result\n")
+endforeach()
+
+set(report "")
+set(count 0)
+function(bad_input id pattern)
+  execute_process(COMMAND ${BIKESIM} ${ARGN} -o ${WORK}/out RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err TIMEOUT 60)
+  string(REPLACE "\n" " " shown "${err}")
+  if(COLLECT AND (rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$"))
+    message(WARNING "case ${id}: exit ${rc} ${out}")
+  elseif(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "case ${id}: bikesim ${ARGN} exited with '${rc}'; expected an error matching '${pattern}'\n${out}${err}")
+  endif()
+  if(NOT err MATCHES "${pattern}")
+    if(COLLECT)
+      message(WARNING "case ${id}: error '${err}' does not match '${pattern}'")
+    else()
+      message(FATAL_ERROR "case ${id}: bikesim ${ARGN}: error '${err}' does not match '${pattern}'")
+    endif()
+  endif()
+  math(EXPR n "${count} + 1")
+  set(count ${n} PARENT_SCOPE)
+  set(report "${report}${id} | refused (exit ${rc}) | ${shown}\n" PARENT_SCOPE)
+endfunction()
+
+# ---- numbers: decimal, finite, in range, with units ------------------------------------------
+bad_input(num-inf-t-end "--t-end: 'inf' is not a finite decimal number" simulate euler-disc --t-end inf)
+bad_input(num-huge-t-end "--t-end: 1e12 is out of range: expected 0 < value <= 3600 s" simulate euler-disc --t-end 1e12)
+bad_input(num-tiny-dt "--dt: 1e-12 is out of range: expected 1e-06 <= value <= 10 s" simulate euler-disc --dt 1e-12)
+bad_input(num-zero-dt "--dt: 0 is out of range" simulate euler-disc --dt 0)
+bad_input(num-samples "output samples .* exceed" simulate euler-disc --t-end 3600 --dt 1e-6)
+bad_input(num-hex-speed "--speed: '0x1p-2' is not a finite decimal number" simulate euler-disc --speed 0x1p-2)
+bad_input(num-nan-speed "--speed: 'nan' is not a finite decimal number" simulate euler-disc --speed nan)
+bad_input(num-negative-speed "--speed: -1 is out of range: expected 0 <= value <= 50 m/s" simulate euler-disc --speed -1)
+bad_input(num-text-speed "--speed: 'fast' is not a finite decimal number" simulate euler-disc --speed fast)
+bad_input(num-trailing-text "--speed: '1.5m' is not a finite decimal number" simulate euler-disc --speed 1.5m)
+bad_input(num-lean-90 "--lean: 90 is out of range: expected -90 < value < 90 deg" simulate euler-disc --lean 90)
+bad_input(num-heading "--heading: 1e9 is out of range" simulate euler-disc --heading 1e9)
+bad_input(num-negative-rtol "--rtol: -1e-8 is out of range: expected 1e-14 <= value <= 0.01" simulate euler-disc --rtol -1e-8)
+bad_input(num-zero-atol "--atol: 0 is out of range" simulate euler-disc --atol 0)
+bad_input(num-flat "--flat: 1.5 is out of range" simulate euler-disc --flat 1.5)
+bad_input(opt-twice "--speed: At Most 1 required but received 2" simulate euler-disc --speed 1 --speed 2)
+bad_input(opt-unknown-slip "--slip: .*not in" simulate euler-disc --slip foo)
+bad_input(opt-unknown-option "not expected:.*--sped" simulate euler-disc --sped 2)
+
+# ---- wheel parameters: named, with their origin and what was expected -------------------------
+bad_input(wheel-radius-tiny "parameter 'r' = 1e-09 \\(from --param r=1e-9\\) is out of range: expected 0.01 <= value <= 5 m"
+          simulate euler-disc -p r=1e-9)
+bad_input(wheel-kz-soft "parameter kz = 0.001 N/m \\(from --param kz=1e-3\\) is too soft" simulate euler-disc -p kz=1e-3)
+bad_input(wheel-kz-stiff "parameter 'kz' = 1e\\+300 \\(from --param kz=1e300\\) is out of range" simulate euler-disc -p kz=1e300)
+bad_input(wheel-negative-mass "parameter 'm' = -2 \\(from --param m=-2\\) must be positive" simulate euler-disc -p m=-2)
+bad_input(wheel-unknown-param "no parameter named 'mass'; expected one of: m, " simulate euler-disc -p mass=2)
+bad_input(wheel-hex-param "--param m: '0x10' is not a finite decimal number" simulate euler-disc -p m=0x10)
+bad_input(wheel-param-no-value "--param expects name=value, got 'm'" simulate euler-disc -p m)
+bad_input(wheel-param-twice "--param m is given twice" simulate euler-disc -p m=1 -p m=2)
+bad_input(wheel-triangle "wheel_bad_inertia.txt:2\\) and Ixx .* triangle inequality" simulate euler-disc
+          --params ${WORK}/wheel_bad_inertia.txt)
+bad_input(file-directory "--params: '.*a_directory' is not a regular file" simulate euler-disc --params ${WORK}/a_directory)
+bad_input(file-missing "--params: file '.*no_such_file.txt' does not exist" simulate euler-disc --params ${WORK}/no_such_file.txt)
+bad_input(file-empty "--params: file '.*empty.txt' is empty" simulate euler-disc --params ${WORK}/empty.txt)
+bad_input(file-device "--params: '/dev/zero' is not a regular file" simulate euler-disc --params /dev/zero)
+bad_input(file-unknown-field "wheel_unknown.txt:1: unknown field 'mass'; expected one of: m, " simulate euler-disc --params ${WORK}/wheel_unknown.txt)
+bad_input(file-text-value "wheel_text.txt:1.*'heavy'" simulate euler-disc --params ${WORK}/wheel_text.txt)
+bad_input(file-nan-value "wheel_nan.txt:1 \\(m\\): value is not finite" simulate euler-disc --params ${WORK}/wheel_nan.txt)
+bad_input(file-field-twice "wheel_twice.txt:2.*'m'.*(twice|again|duplicate)" simulate euler-disc --params ${WORK}/wheel_twice.txt)
+
+# ---- stop conditions --------------------------------------------------------------------------
+bad_input(stop-unknown-output "no output or state named 'vcx'|no output named 'vcx'" simulate euler-disc --stop vcx>5)
+bad_input(stop-bad-number "--stop v_cx>abc: 'abc' is not a finite decimal number" simulate euler-disc --stop v_cx>abc)
+bad_input(stop-no-comparison "--stop expects output<value or output>value, got 'v_cx'" simulate euler-disc --stop v_cx)
+bad_input(stop-true-at-start "user limit sin_theta<2 holds already at the start" simulate euler-disc --stop sin_theta<2)
+
+# ---- the tyred bicycle ------------------------------------------------------------------------
+bad_input(bike-speed-zero "--speed: 0 is out of range: expected 0 < value <= 100 m/s" simulate bicycle --preset saddle-4.0 --speed 0)
+bad_input(bike-speed-negative "--speed: -3 is out of range" simulate bicycle --speed -3)
+bad_input(bike-speed-nan "--speed: 'nan' is not a finite decimal number" simulate bicycle --speed nan)
+bad_input(bike-t-end-zero "--t-end: 0 is out of range" simulate bicycle --t-end 0)
+bad_input(bike-t-end-negative "--t-end: -1 is out of range" simulate bicycle --t-end -1)
+bad_input(bike-preset "--preset: .*not in" simulate bicycle --preset nope)
+bad_input(bike-pulse-parts "--pulse expects input:amplitude:start:duration, got 'F_saddle:50:0.5'" simulate bicycle
+          --pulse F_saddle:50:0.5)
+bad_input(bike-pulse-input "has no input named 'F_sad'" simulate bicycle --pulse F_sad:50:0.5:0.1)
+bad_input(bike-pulse-number "--pulse F_saddle:abc:0.5:0.1: amplitude: 'abc' is not a finite decimal number" simulate bicycle
+          --pulse F_saddle:abc:0.5:0.1)
+bad_input(bike-pulse-duration "--pulse F_saddle:50:0.5:0: duration = 0 is out of range" simulate bicycle --pulse F_saddle:50:0.5:0)
+bad_input(bike-pulse-late "--pulse F_saddle: starts at 20 s, at or after the end time 10 s" simulate bicycle
+          --pulse F_saddle:50:20:0.1)
+bad_input(bike-missing-field "bicycle_missing.txt: missing field 'lam'" eig --bicycle ${WORK}/bicycle_missing.txt --no-plot)
+bad_input(bike-bicycle-device "--bicycle: '/dev/zero' is not a regular file" eig --bicycle /dev/zero)
+bad_input(tyre-negative "tyres_bad.txt:1: field 'kzR' = -5 must be positive" eig --tyres ${WORK}/tyres_bad.txt --no-plot)
+bad_input(tyre-unknown-field "tyres_unknown.txt:1.*stiffness" eig --tyres ${WORK}/tyres_unknown.txt --no-plot)
+bad_input(tyre-zero-cornering "tyres_zero_cornering.txt:1: field 'Ca_per_load' = 0 must be positive" eig
+          --tyres ${WORK}/tyres_zero_cornering.txt --no-plot)
+bad_input(tyre-soft-file "kzR = 100 N/m \\(from .*tyres_soft.txt\\) is too soft" eig --tyres ${WORK}/tyres_soft.txt --no-plot)
+bad_input(tyre-stiffness-zero "--stiffness: 0 is out of range" eig --stiffness 0 --no-plot)
+bad_input(tyre-stiffness-huge "--stiffness: 1e300 is out of range" eig --stiffness 1e300 --no-plot)
+bad_input(tyre-kz-huge "parameter 'kzR' = 1e\\+300 \\(from --param kzR=1e300\\) is out of range" eig -p kzR=1e300 --no-plot)
+bad_input(tyre-kz-soft "parameter kzF = 100 N/m \\(from --param kzF=100\\) is too soft" eig -p kzF=100 --no-plot)
+bad_input(tyre-kz-zero "parameter 'kzF' = 0 \\(from --param kzF=0\\) is out of range" eig -p kzF=0 --no-plot)
+bad_input(tyre-no-cornering "CaR and CanR \\(from --param CaR=0\\) are both zero" eig -p CaR=0 --no-plot)
+bad_input(tyre-relaxation-zero "parameter 'saR' = 0 \\(from --param saR=0\\) is out of range: expected 0.0001 <= value <= 10 m"
+          eig -p saR=0 --no-plot)
+bad_input(bike-negative-mass "field 'mR' = -1 must be positive" eig -p mR=-1 --no-plot)
+bad_input(bike-steer-axis "field 'lambda' \\(lam\\) = 1.6 rad must lie strictly between -pi/2 and pi/2" eig -p lambda=1.6 --no-plot)
+
+# ---- eigenvalue sweeps, identification, steady state -----------------------------------------
+bad_input(eig-v-max-inf "--v-max: 'inf' is not a finite decimal number" eig --v-max inf)
+bad_input(eig-v-max-huge "--v-max: 1e12 is out of range: expected 0 < value <= 100 m/s" eig --v-max 1e12)
+bad_input(eig-dv-zero "--dv: 0 is out of range" eig --dv 0)
+bad_input(eig-dv-tiny "--dv: 1e-5 is out of range: expected 0.0001 <= value <= 10 m/s" eig --dv 1e-5)
+bad_input(eig-dv-larger-than-range "--dv 5 m/s is larger than the range" eig --v-min 0 --v-max 1 --dv 5)
+bad_input(eig-inverted-range "--v-max 4 m/s must exceed --v-min 5 m/s" eig --v-min 5 --v-max 4)
+bad_input(eig-model "--model: .*not in" eig --model foo)
+bad_input(identify-at-rest "--v-min: 0 is out of range: expected 0 < value <= 100 m/s" identify --v-min 0)
+bad_input(identify-zero-pulse "--pulse: 0 is out of range: expected 0.001 <= value <= 1000 N" identify --pulse 0)
+bad_input(identify-short "--t-end 1.5 s leaves no window to fit" identify --t-end 1.5)
+bad_input(steady-at-rest "--speed: 0 is out of range: expected 0 < value <= 100 m/s" steady --speed 0)
+bad_input(steady-inf "--speed: 'inf' is not a finite decimal number" steady --speed inf)
+
+# ---- the no-slip bicycle ----------------------------------------------------------------------
+bad_input(whipple-speed-nan "--speed: 'nan' is not a finite decimal number" simulate whipple --speed nan)
+bad_input(whipple-roll "--roll: 2 is out of range: expected -1.5708 < value < 1.5708 rad" simulate whipple --roll 2)
+bad_input(whipple-dt "--dt: 1e-9 is out of range" simulate whipple --dt 1e-9)
+bad_input(whipple-max-steer "--max-steer: 95 is out of range: expected 0 < value <= 89 deg" simulate whipple --max-steer 95)
+bad_input(whipple-missing-field "bicycle_missing.txt: missing field 'lam'" simulate whipple --bicycle ${WORK}/bicycle_missing.txt)
+
+# ---- nothing earlier was touched, nothing new was written -------------------------------------
+foreach(f ${earlier})
+  file(READ ${WORK}/out/${f} content)
+  if(NOT content STREQUAL "an earlier result\n")
+    message(FATAL_ERROR "a refused command changed the earlier result ${f}")
+  endif()
+endforeach()
+file(GLOB written RELATIVE ${WORK}/out ${WORK}/out/*)
+list(LENGTH written n_written)
+list(LENGTH earlier n_earlier)
+if(NOT n_written EQUAL n_earlier)
+  message(FATAL_ERROR "refused commands wrote into the output folder: ${written}")
+endif()
+
+file(WRITE ${REPORT} "# bikesim bad-input cases: ${count} refused, 0 accepted; earlier results untouched\ncase | verdict | message\n${report}")
+message(STATUS "${count} bad inputs refused by name; earlier results untouched; report in ${REPORT}")

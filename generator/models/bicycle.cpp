@@ -307,5 +307,6 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name)
 }  // namespace
 
 ModelDefinition make_bicycle_relax() { return make_bicycle(tyre::SlipVariant::kRelaxation, "bicycle_relax"); }
+BIKEGEN_REGISTER_MODEL(bicycle_relax, make_bicycle_relax);
 
 }  // namespace bikegen::models

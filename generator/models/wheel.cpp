@@ -144,7 +144,10 @@ ModelDefinition make_wheel(tyre::SlipVariant variant, const std::string& name) {
 }  // namespace
 
 ModelDefinition make_wheel_vcx() { return make_wheel(tyre::SlipVariant::kContactSpeed, "wheel_vcx"); }
+BIKEGEN_REGISTER_MODEL(wheel_vcx, make_wheel_vcx);
 ModelDefinition make_wheel_vax() { return make_wheel(tyre::SlipVariant::kCentreSpeed, "wheel_vax"); }
+BIKEGEN_REGISTER_MODEL(wheel_vax, make_wheel_vax);
 ModelDefinition make_wheel_relax() { return make_wheel(tyre::SlipVariant::kRelaxation, "wheel_relax"); }
+BIKEGEN_REGISTER_MODEL(wheel_relax, make_wheel_relax);
 
 }  // namespace bikegen::models

@@ -352,5 +352,6 @@ ModelDefinition make_whipple() {
   for (auto& o : def.outputs) o.expr = restore(o.expr);
   return def;
 }
+BIKEGEN_REGISTER_MODEL(whipple, make_whipple);
 
 }  // namespace bikegen::models

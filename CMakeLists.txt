@@ -16,6 +16,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(ProjectWarnings)
 include(FindProjectDependencies)
+include(GNUInstallDirs)
+
+# Install layout (relative to the prefix; see "Using the installed package" in README.md).
+set(BIKEDYN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/bikedyn)
+set(BIKEDYN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/bikedyn)
+set(BIKEDYN_INSTALL_MODEL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/bikedyn/models)
+set(BIKEDYN_INSTALL_GENERATOR_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/bikedyn/generator)
 
 option(BIKEDYN_BUILD_TESTS "Build the test suite" ON)
 option(BIKEDYN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
@@ -23,6 +30,11 @@ option(BIKEDYN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 add_subdirectory(generator)
 add_subdirectory(generated)
 add_subdirectory(runtime)
+
+# The package (find_package(bikedyn)); bikedyn_add_model works in this tree too.
+set(bikedyn_TEMPLATES_DIR ${CMAKE_SOURCE_DIR}/templates)
+include(BikedynGenerate)
+include(BikedynPackage)
 if(BIKEDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -9,7 +9,7 @@ add_library(bikedyn_runtime STATIC
   bikedyn/vehicles/whipple/benchmark_linear.cpp
 )
 # Public headers are included as "bikedyn/<module>/<file>.hpp".
-target_include_directories(bikedyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bikedyn_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(bikedyn_runtime PUBLIC
   Eigen3::Eigen fmt::fmt
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
@@ -26,3 +26,18 @@ add_executable(bikesim cli/bikesim.cpp cli/wheel_commands.cpp cli/bicycle_comman
 target_link_libraries(bikesim PRIVATE bikedyn_runtime bikedyn_models CLI11::CLI11)
 bikedyn_warnings(bikesim)
 target_compile_definitions(bikesim PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")
+
+# Installed: bikedyn::runtime (the library, its public headers keeping the
+# bikedyn/<module>/ layout, C++17 for its users), bikedyn::models (every model's kernels),
+# and the data files in share/bikedyn/data.
+target_include_directories(bikedyn_runtime INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(bikedyn_runtime PUBLIC cxx_std_17)
+set_target_properties(bikedyn_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(bikedyn_models PROPERTIES EXPORT_NAME models)
+add_library(bikedyn::runtime ALIAS bikedyn_runtime)
+add_library(bikedyn::models ALIAS bikedyn_models)
+install(TARGETS bikedyn_runtime EXPORT bikedyn_runtime ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bikedyn_models EXPORT bikedyn_kernels)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/bikedyn/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bikedyn
+        FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/ DESTINATION ${BIKEDYN_INSTALL_DATADIR}/data)

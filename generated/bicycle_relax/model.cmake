@@ -18,4 +18,4 @@ add_library(bikedyn_model_bicycle_relax STATIC
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_head_motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bicycle_relax_tables.cpp
 )
-target_include_directories(bikedyn_model_bicycle_relax PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_include_directories(bikedyn_model_bicycle_relax PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)

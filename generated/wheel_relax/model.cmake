@@ -17,4 +17,4 @@ add_library(bikedyn_model_wheel_relax STATIC
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_relax_tables.cpp
 )
-target_include_directories(bikedyn_model_wheel_relax PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_include_directories(bikedyn_model_wheel_relax PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)

@@ -17,4 +17,4 @@ add_library(bikedyn_model_wheel_vcx STATIC
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_step_jacobians.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_vcx_tables.cpp
 )
-target_include_directories(bikedyn_model_wheel_vcx PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_include_directories(bikedyn_model_wheel_vcx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)

@@ -13,4 +13,4 @@ add_library(bikedyn_model_whipple STATIC
   ${CMAKE_CURRENT_LIST_DIR}/whipple_benchmark_matrices.cpp
   ${CMAKE_CURRENT_LIST_DIR}/whipple_tables.cpp
 )
-target_include_directories(bikedyn_model_whipple PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_include_directories(bikedyn_model_whipple PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>)

@@ -54,3 +54,5 @@ add_test(NAME bikegen_bakes_a_parameter_file
 add_test(NAME bikesim_refuses_bad_input
          COMMAND ${CMAKE_COMMAND} -DBIKESIM=$<TARGET_FILE:bikesim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_errors
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/package/package.cmake)

@@ -32,7 +32,9 @@ struct ModelRegistration {
 const std::vector<ParameterTable>& parameter_tables();
 
 // The factories of this repository's models, for callers that need one model directly (a
-// benchmark, a test). A new model needs no line here: the catalogue finds it.
+// benchmark, a test). A new model needs no line here: the catalogue finds it. They are
+// defined by the model files (bikegen_models, linked into bikegen and the tests), not by
+// the installed generator library: an outside generator has only its own models.
 ModelDefinition make_wheel_vcx();
 ModelDefinition make_wheel_vax();
 ModelDefinition make_wheel_relax();

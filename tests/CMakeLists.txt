@@ -56,3 +56,5 @@ add_test(NAME bikesim_refuses_bad_input
          COMMAND ${CMAKE_COMMAND} -DBIKESIM=$<TARGET_FILE:bikesim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
                  -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/bad_input_report.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/package/package.cmake)

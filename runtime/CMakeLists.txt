@@ -10,8 +10,10 @@ add_library(bikedyn_runtime STATIC
 )
 # Public headers are included as "bikedyn/<module>/<file>.hpp".
 target_include_directories(bikedyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The readers take the parameters' names, units, descriptions and defaults from the generated
+# tables (declared once, in the generator).
 target_link_libraries(bikedyn_runtime PUBLIC
-  Eigen3::Eigen fmt::fmt
+  bikedyn_parameter_tables Eigen3::Eigen fmt::fmt
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   SUNDIALS::sunnonlinsolfixedpoint)
 bikedyn_warnings(bikedyn_runtime)

@@ -36,4 +36,5 @@ endforeach()
 
 bikedyn_test(test_codegen SOURCES test_codegen.cpp LIBS bikegen_lib)
 bikedyn_test(test_parameters SOURCES test_parameters.cpp LIBS bikedyn_runtime)
-target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data")
+target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${CMAKE_SOURCE_DIR}/runtime/data"
+  BIKEDYN_TYRE_DEFAULT_FILE="${CMAKE_SOURCE_DIR}/generated/parameter_tables/bicycle_tyre_default.txt")

@@ -1,36 +1,34 @@
-// Tyre data for the tyred bicycle, read from a documented text file of its own
-// (runtime/data/tyres/*.txt): `name = value` lines, a field applying to both wheels, or with the
-// suffix R (rear) or F (front) for one wheel.
+// Tyre data for the tyred bicycle, read from a text file of its own: `name = value` lines, a
+// field applying to both wheels, or with the suffix R (rear) or F (front) for one wheel.
 //
-//   kz           vertical stiffness [N/m]
-//   cz           vertical damping [N s/m]
-//   Ca_per_load  cornering stiffness per unit vertical load [1/rad]
-//   Ck_per_load  longitudinal slip stiffness per unit vertical load [-]
-//   Cg_per_load  camber stiffness per unit vertical load [1/rad]
-//   sigma_alpha  lateral relaxation length [m]
-//   sigma_kappa  longitudinal relaxation length [m]
-//   load_dependent  0: stiffnesses are constants, the per-load values times the wheel's
-//                   static load (the wheel paper's form); 1: they scale with the
-//                   instantaneous load
+// The fields, their units, descriptions and defaults are declared once, in the generator
+// (generator/tyre/tyre_parameters.cpp), and come here through the generated table
+// generated/parameter_tables/bicycle_tyre_parameters.h; the generated file
+// generated/parameter_tables/bicycle_tyre_default.txt documents them and holds the defaults
+// (README.md, "Tyre parameters", cites their sources).
 //
-// The static loads follow from the bicycle's mass distribution.
+// The stiffnesses are per unit vertical load; the static loads follow from the bicycle's mass
+// distribution.
 #pragma once
 
 #include "bikedyn/io/bicycle_parameters.hpp"
+
+#include "bicycle_tyre_parameters.h"
 
 #include <string>
 
 namespace bikedyn {
 
+// One wheel's tyre; every member starts at the generated table's default.
 struct TyreData {
-  double kz = 120e3;
-  double cz = 4000.0;
-  double Ca_per_load = 11.46;
-  double Ck_per_load = 11.46;
-  double Cg_per_load = 0.573;
-  double sigma_alpha = 0.25;
-  double sigma_kappa = 0.25;
-  bool load_dependent = false;
+  double kz = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_KZ];
+  double cz = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_CZ];
+  double Ca_per_load = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_CA_PER_LOAD];
+  double Ck_per_load = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_CK_PER_LOAD];
+  double Cg_per_load = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_CG_PER_LOAD];
+  double sigma_alpha = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_SIGMA_ALPHA];
+  double sigma_kappa = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_SIGMA_KAPPA];
+  bool load_dependent = bicycle_tyre_p_defaults[BICYCLE_TYRE_P_LOAD_DEPENDENT] != 0.0;
 };
 
 struct BicycleTyres {
@@ -38,10 +36,20 @@ struct BicycleTyres {
   std::string source = "built-in defaults";
 };
 
-// The defaults (README.md, "Tyre parameters", cites their sources).
+// The defaults of the generated table.
 BicycleTyres default_tyres();
-// Reads a tyre file; starts from the defaults, every field optional, unknown fields errors.
+// Parses the text of a tyre file (`source` names it in messages): starts from the defaults,
+// every field optional; a field without suffix sets both wheels and one with a suffix then
+// overrides its wheel, whatever the order of the lines. Unknown fields and values out of
+// range are errors (std::invalid_argument) naming the source, line and field.
+BicycleTyres parse_tyre_data(const std::string& text, const std::string& source);
+// Reads a tyre file (read_text_file, then parse_tyre_data).
 BicycleTyres read_tyre_file(const std::string& path);
+
+// The tyred model rolls each wheel on a tyre: it needs wheels of positive radius, mass and
+// moments of inertia. Throws std::invalid_argument naming the source and the field otherwise
+// (a skate, with wheels of zero radius, is a bicycle of the no-slip model only).
+void require_wheels_for_tyres(const BicycleParameters& b);
 
 // Static vertical loads [N] of the upright bicycle on flat ground.
 struct StaticLoads {

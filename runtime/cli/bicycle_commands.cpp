@@ -22,11 +22,15 @@ using BikeSim = Simulator<Bike>;
 
 struct BicycleSource {
   std::string bicycle_file, tyre_file;
+  bool strict_inertia = false;
   double stiffness = 1.0;
   std::vector<std::string> params;
 
   BicycleParameters bicycle() const {
-    return bicycle_file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(bicycle_file);
+    const BicycleParameters b =
+        bicycle_file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(bicycle_file, {strict_inertia});
+    for (const auto& w : inertia_warnings(b)) std::cerr << "warning: " << w << "\n";
+    return b;
   }
   std::string bicycle_name() const { return bicycle_file.empty() ? "benchmark bicycle" : bicycle_file; }
   BicycleTyres tyres() const {
@@ -42,7 +46,9 @@ struct BicycleSource {
     // Overrides are checked as a bicycle file is, and the tyres for physical sense.
     BicycleParameters b;
     for (const char* n : BicycleParameters::names()) b[n] = p[ModelInfo<Bike>::p(n)];
-    validate(b, params.empty() ? bicycle_name() : bicycle_name() + " with --param overrides");
+    b.source = params.empty() ? bicycle_name() : bicycle_name() + " with --param overrides";
+    require_wheels_for_tyres(b);
+    validate(b, b.source, {strict_inertia});
     for (const char* s : {"R", "F"}) {
       for (const char* n : {"kz", "sa", "sk"}) require<Bike>(p.data(), origin, std::string(n) + s, true);
       for (const char* n : {"cz", "Ck", "Ckn", "Ca", "Can", "Cg"}) require<Bike>(p.data(), origin, std::string(n) + s, false);
@@ -52,7 +58,9 @@ struct BicycleSource {
   void add_options(CLI::App* c) {
     c->add_option("--bicycle", bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
         ->check(CLI::ExistingFile);
-    c->add_option("--tyres", tyre_file, "tyre data file (default: the values of runtime/data/tyres/bicycle_default.txt)")
+    c->add_flag("--strict-inertia", strict_inertia, "refuse measured inertias outside the triangle inequality");
+    c->add_option("--tyres", tyre_file,
+                  "tyre data file (default: the values of generated/parameter_tables/bicycle_tyre_default.txt)")
         ->check(CLI::ExistingFile);
     c->add_option("--stiffness", stiffness,
                   "scale tyre stiffnesses by this factor and relaxation lengths by its inverse (towards no slip)")
@@ -221,7 +229,8 @@ int run_eig(const EigOptions& o) {
   if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
     throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
   if (o.model == "no-slip")
-    return run_no_slip_eig({o.src.bicycle_file, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
+    return run_no_slip_eig(
+        {o.src.bicycle_file, o.src.strict_inertia, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
   BikeSystem sim(o.src.parameters());
   std::cout << fmt::format("Eigenvalues of the bicycle with tyres ({}, tyres: {}{}), {} to {} m/s\n",
                            o.src.bicycle_name(), o.src.tyres().source,
@@ -309,7 +318,7 @@ int run_eig(const EigOptions& o) {
     spec.series.push_back({"capsize", v, cap, "lines", 1, "#d62728", 2.0});
     spec.series.push_back({"castering", v, cas, "lines", 1, "#2ca02c", 2.0});
     if (o.model == "both")
-      for (auto& s : no_slip_eigenvalue_series(o.src.bicycle_file, o.v_min, o.v_max, o.dv)) {
+      for (auto& s : no_slip_eigenvalue_series(o.src.bicycle_file, o.v_min, o.v_max, o.dv, o.src.strict_inertia)) {
         s.width = 1.0;
         spec.series.push_back(s);
       }

@@ -23,12 +23,13 @@ void add_whipple_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, A
 // no_slip_eigenvalue_series, to the tyre bicycle's plot of the same bicycle.
 struct NoSlipEigOptions {
   std::string bicycle_file;  // BicycleParameters file; empty: the benchmark bicycle
+  bool strict_inertia = false;  // refuse inertias outside the triangle inequality
   double v_min = 0.0, v_max = 10.0, dv = 0.01;
   std::string out = "out", name = "eig_bicycle";
   bool plot = true;
 };
 int run_no_slip_eig(const NoSlipEigOptions& o);
 std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_file, double v_min, double v_max,
-                                                  double dv);
+                                                  double dv, bool strict_inertia = false);
 
 }  // namespace bikedyn::cli

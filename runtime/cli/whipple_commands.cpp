@@ -14,8 +14,10 @@ namespace bikedyn::cli {
 
 namespace {
 
-BicycleParameters load_bicycle(const std::string& file) {
-  return file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(file);
+BicycleParameters load_bicycle(const std::string& file, bool strict_inertia) {
+  const BicycleParameters b = file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(file, {strict_inertia});
+  for (const auto& w : inertia_warnings(b)) std::cerr << "warning: " << w << "\n";
+  return b;
 }
 std::string bicycle_name(const std::string& file) { return file.empty() ? "benchmark bicycle" : file; }
 
@@ -74,6 +76,7 @@ void print_speeds(const BenchmarkCharacteristicSpeeds& cs) {
 
 struct SimulateWhippleOptions {
   std::string bicycle_file;
+  bool strict_inertia = false;
   WhippleStart start;
   double t_end = 5.0, dt = 0.01;
   double rtol = 1e-10, atol = 1e-12;
@@ -85,7 +88,8 @@ struct SimulateWhippleOptions {
 };
 
 int run_simulate_whipple(const SimulateWhippleOptions& o) {
-  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file, o.strict_inertia);
+  require_no_slip_simulation(bicycle);
   const WhippleSystem::Params p = whipple_parameters(bicycle);
   SolverOptions so = whipple_solver_options();
   so.rtol = o.rtol;
@@ -204,8 +208,8 @@ int run_simulate_whipple(const SimulateWhippleOptions& o) {
 // ---- eig ---------------------------------------------------------------------------------
 
 std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_file, double v_min, double v_max,
-                                                  double dv) {
-  const BenchmarkMatrices bm = whipple_benchmark_matrices(load_bicycle(bicycle_file));
+                                                  double dv, bool strict_inertia) {
+  const BenchmarkMatrices bm = whipple_benchmark_matrices(load_bicycle(bicycle_file, strict_inertia));
   const auto curves = benchmark_eigenvalue_curves(bm, speed_grid(v_min, v_max, std::min(dv, 0.01)));
   const BenchmarkCharacteristicSpeeds cs = benchmark_characteristic_speeds(bm, std::max(20.0, v_max));
   std::cout << "No-slip bicycle (benchmark form, Meijaard et al. 2007), same bicycle:\n";
@@ -221,7 +225,7 @@ std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_fil
 int run_no_slip_eig(const NoSlipEigOptions& o) {
   if (!(o.dv > 0) || !(o.v_max > o.v_min) || o.v_min < 0)
     throw std::invalid_argument("eig: need 0 <= v-min < v-max and dv > 0");
-  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file, o.strict_inertia);
   const BenchmarkMatrices bm = whipple_benchmark_matrices(bicycle);
   std::cout << fmt::format("Eigenvalues of the no-slip Whipple bicycle ({}), {} to {} m/s\n",
                            bicycle_name(o.bicycle_file), o.v_min, o.v_max);
@@ -333,6 +337,7 @@ void add_whipple_commands(CLI::App& simulate, std::vector<std::pair<CLI::App*, A
       "equations; writes CSV and a PNG of roll rate, steer rate and forward speed.");
   c->add_option("--bicycle", o->bicycle_file, "BicycleParameters file (default: the benchmark bicycle)")
       ->check(CLI::ExistingFile);
+  c->add_flag("--strict-inertia", o->strict_inertia, "refuse measured inertias outside the triangle inequality");
   c->add_option("--speed", o->start.speed, "forward speed [m/s]")->capture_default_str();
   c->add_option("--roll", o->start.roll, "initial roll [rad]")->capture_default_str();
   c->add_option("--steer", o->start.steer, "initial steer [rad]")->capture_default_str();

@@ -20,11 +20,13 @@
 namespace bikedyn {
 
 // Fills the model's parameter vector from a bicycle and its tyres; starts from the
-// model's defaults (saddle and head points).
+// model's defaults (saddle and head points). Refuses a bicycle without wheels to put tyres on
+// (require_wheels_for_tyres) and one whose mass matrix at upright is not positive definite.
 template <class Model>
 typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParameters& b, const BicycleTyres& t) {
   using Info = ModelInfo<Model>;
   using Params = typename OdeSystem<Model>::Params;
+  require_wheels_for_tyres(b);
   Params p = Eigen::Map<const Params>(Model::p_defaults());
   for (const char* n : BicycleParameters::names()) p[Info::p(n)] = b[n];
   const StaticLoads loads = static_loads(b);
@@ -47,6 +49,20 @@ typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParamete
   p[Model::P::zS] = b.zB;
   p[Model::P::xP] = b.xB;
   p[Model::P::zP] = b.zB - 0.7;
+  // Well posed at upright straight running: M depends on the configuration only, and upright
+  // on undeflected tyres differs from the steady state by the tyres' static deflection (a pitch
+  // of about 1e-4 rad); OdeSystem::rhs guards every later state.
+  {
+    typename OdeSystem<Model>::State x = OdeSystem<Model>::State::Zero();
+    x[Model::X::z] = b.rR;
+    x[Model::X::qw] = 1.0;
+    const double inputs[Model::kNinputs] = {};
+    Eigen::Matrix<double, Model::kNu, Model::kNu> M;
+    if (Model::mass_matrix(0.0, x.data(), x.data() + Model::kNq, x.data() + Model::kNq + Model::kNu, inputs, p.data(),
+                           M.data()) != 0)
+      throw std::invalid_argument(b.origin() + ": the tyred model's mass matrix is not finite at upright");
+    require_positive_definite(M, "the tyred model's mass matrix at upright", b);
+  }
   return p;
 }
 

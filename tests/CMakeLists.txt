@@ -31,6 +31,10 @@ foreach(t test_whipple test_whipple_simulation)
     BIKEDYN_BENCHMARK_JSON="${BIKEDYN_BENCHMARK_JSON}")
 endforeach()
 
+# Every file of the BicycleParameters data set (issue 13), copied into tests/data with its source.
+bikedyn_test(test_bicycle_files SOURCES test_bicycle_files.cpp LIBS bikedyn_runtime bikedyn_model_whipple bikedyn_model_bicycle_relax)
+target_compile_definitions(test_bicycle_files PRIVATE BIKEDYN_BICYCLEPARAMETERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bicycleparameters")
+
 # The fixed-step real-time integrator.
 bikedyn_test(test_realtime SOURCES test_realtime.cpp support/allocation_counter.cpp
              LIBS bikedyn_runtime bikedyn_model_bicycle_relax bikedyn_model_wheel_vcx)

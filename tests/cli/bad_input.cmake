@@ -86,7 +86,7 @@ bad_input(file-empty "--params: file '.*empty.txt' is empty" simulate euler-disc
 bad_input(file-device "--params: '/dev/zero' is not a regular file" simulate euler-disc --params /dev/zero)
 bad_input(file-unknown-field "wheel_unknown.txt:1: unknown field 'mass'; expected one of: m, " simulate euler-disc --params ${WORK}/wheel_unknown.txt)
 bad_input(file-text-value "wheel_text.txt:1.*'heavy'" simulate euler-disc --params ${WORK}/wheel_text.txt)
-bad_input(file-nan-value "wheel_nan.txt:1 \\(m\\): value is not finite" simulate euler-disc --params ${WORK}/wheel_nan.txt)
+bad_input(file-nan-value "wheel_nan.txt:1 \\(m\\): 'nan' is not a decimal number" simulate euler-disc --params ${WORK}/wheel_nan.txt)
 bad_input(file-field-twice "wheel_twice.txt:2.*'m'.*(twice|again|duplicate)" simulate euler-disc --params ${WORK}/wheel_twice.txt)
 
 # ---- stop conditions --------------------------------------------------------------------------
@@ -126,7 +126,7 @@ bad_input(tyre-no-cornering "CaR and CanR \\(from --param CaR=0\\) are both zero
 bad_input(tyre-relaxation-zero "parameter 'saR' = 0 \\(from --param saR=0\\) is out of range: expected 0.0001 <= value <= 10 m"
           eig -p saR=0 --no-plot)
 bad_input(bike-negative-mass "field 'mR' = -1 must be positive" eig -p mR=-1 --no-plot)
-bad_input(bike-steer-axis "field 'lambda' \\(lam\\) = 1.6 rad must lie strictly between -pi/2 and pi/2" eig -p lambda=1.6 --no-plot)
+bad_input(bike-steer-axis "field 'lam' = 1.6 must be strictly between -pi/2 and pi/2 rad" eig -p lambda=1.6 --no-plot)
 
 # ---- eigenvalue sweeps, identification, steady state -----------------------------------------
 bad_input(eig-v-max-inf "--v-max: 'inf' is not a finite decimal number" eig --v-max inf)

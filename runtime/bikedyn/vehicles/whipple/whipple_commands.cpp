@@ -16,8 +16,10 @@ namespace bikedyn::cli {
 
 namespace {
 
-BicycleParameters load_bicycle(const std::string& file) {
-  return file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(file);
+BicycleParameters load_bicycle(const std::string& file, bool strict_inertia) {
+  const BicycleParameters b = file.empty() ? BicycleParameters::benchmark() : read_bicycle_parameters(file, {strict_inertia});
+  for (const auto& w : inertia_warnings(b)) std::cerr << "warning: " << w << "\n";
+  return b;
 }
 std::string bicycle_name(const std::string& file) { return file.empty() ? "benchmark bicycle" : file; }
 
@@ -76,6 +78,7 @@ void print_speeds(const BenchmarkCharacteristicSpeeds& cs) {
 
 struct SimulateWhippleOptions {
   std::string bicycle_file;
+  bool strict_inertia = false;
   WhippleStart start;
   double t_end = 5.0, dt = 0.01;
   double rtol = 1e-10, atol = 1e-12;
@@ -87,7 +90,8 @@ struct SimulateWhippleOptions {
 };
 
 int run_simulate_whipple(const SimulateWhippleOptions& o) {
-  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file, o.strict_inertia);
+  require_no_slip_simulation(bicycle);
   const WhippleSystem::Params p = whipple_parameters(bicycle);
   check_samples(0.0, o.t_end, o.dt, WhippleSimulator::kMaxSamples);
   SolverOptions so = whipple_solver_options();
@@ -207,8 +211,8 @@ int run_simulate_whipple(const SimulateWhippleOptions& o) {
 // ---- eig ---------------------------------------------------------------------------------
 
 std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_file, double v_min, double v_max,
-                                                  double dv) {
-  const BenchmarkMatrices bm = whipple_benchmark_matrices(load_bicycle(bicycle_file));
+                                                  double dv, bool strict_inertia) {
+  const BenchmarkMatrices bm = whipple_benchmark_matrices(load_bicycle(bicycle_file, strict_inertia));
   const auto curves = benchmark_eigenvalue_curves(bm, speed_grid(v_min, v_max, std::min(dv, 0.01)));
   const BenchmarkCharacteristicSpeeds cs = benchmark_characteristic_speeds(bm, std::max(20.0, v_max));
   std::cout << "No-slip bicycle (benchmark form, Meijaard et al. 2007), same bicycle:\n";
@@ -222,7 +226,7 @@ std::vector<PlotSeries> no_slip_eigenvalue_series(const std::string& bicycle_fil
 }
 
 int run_no_slip_eig(const NoSlipEigOptions& o) {
-  const BicycleParameters bicycle = load_bicycle(o.bicycle_file);
+  const BicycleParameters bicycle = load_bicycle(o.bicycle_file, o.strict_inertia);
   const BenchmarkMatrices bm = whipple_benchmark_matrices(bicycle);
   std::cout << fmt::format("Eigenvalues of the no-slip Whipple bicycle ({}), {} to {} m/s\n",
                            bicycle_name(o.bicycle_file), o.v_min, o.v_max);
@@ -335,6 +339,7 @@ void add_whipple_commands(CommandContext& ctx) {
       "with a roll-rate perturbation; defaults are the benchmark's Figure 4 case. Compares with the linearised "
       "equations; writes CSV and a PNG of roll rate, steer rate and forward speed.");
   add_input_file(c, "--bicycle", o->bicycle_file, "BicycleParameters file (default: the benchmark bicycle)");
+  c->add_flag("--strict-inertia", o->strict_inertia, "refuse measured inertias outside the triangle inequality");
   add_number(c, "--speed", o->start.speed, {0.0, 100.0, "m/s"}, "forward speed")->capture_default_str();
   add_number(c, "--roll", o->start.roll, kAngle, "initial roll")->capture_default_str();
   add_number(c, "--steer", o->start.steer, kAngle, "initial steer")->capture_default_str();

@@ -6,6 +6,7 @@ add_library(bikedyn_runtime STATIC
   bikedyn/io/bicycle_parameters.cpp
   bikedyn/io/tyre_data.cpp
   bikedyn/io/eigen_plot.cpp
+  bikedyn/analysis/mode_tracking.cpp
   bikedyn/vehicles/whipple/benchmark_linear.cpp
 )
 # Public headers are included as "bikedyn/<module>/<file>.hpp".

@@ -65,6 +65,16 @@ inline BicycleTyres stiffened(BicycleTyres t, double s) {
   return t;
 }
 
+// The same scaling on a model's parameter vector (constant and load-normalised stiffnesses
+// alike), for a continuation in tyre stiffness from the no-slip limit.
+template <class Model>
+void stiffen_model_parameters(typename OdeSystem<Model>::Params& p, double s) {
+  using P = typename Model::P;
+  for (int i : {P::kzR, P::kzF, P::CaR, P::CaF, P::CanR, P::CanF, P::CkR, P::CkF, P::CknR, P::CknF}) p[i] *= s;
+  for (int i : {P::czR, P::czF}) p[i] *= std::sqrt(s);
+  for (int i : {P::saR, P::saF, P::skR, P::skF}) p[i] /= s;
+}
+
 struct SteadyState {
   Eigen::VectorXd x;   // full state
   double residual = 0; // max |x'| over every rate that must vanish

@@ -268,15 +268,13 @@ int run_eig(const EigOptions& o) {
                            o.src.stiffness != 1.0 ? fmt::format(", stiffness x{}", o.src.stiffness) : "", o.v_min,
                            o.v_max);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<BicycleEigen> sweep;
+  std::vector<double> speeds;
   // Upright steady states need v > 0 (the slip of a wheel at rest is not defined by
   // relaxation alone); the sweep starts at the first positive grid speed.
   const int n = static_cast<int>(std::floor((o.v_max - o.v_min) / o.dv + 0.5));
-  for (int k = 0; k <= n; ++k) {
-    const double v = o.v_min + k * o.dv;
-    if (v <= 0) continue;
-    sweep.push_back(bicycle_eigen(sim, v));
-  }
+  for (int k = 0; k <= n; ++k)
+    if (o.v_min + k * o.dv > 0) speeds.push_back(o.v_min + k * o.dv);
+  const std::vector<BicycleEigen> sweep = bicycle_eigen_sweep(sim, speeds);  // labelled by continuation
   const double t_sweep = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const CharacteristicSpeeds cs = characteristic_speeds(sim, std::max(o.v_min, o.dv), o.v_max, 0.25);
@@ -289,11 +287,11 @@ int run_eig(const EigOptions& o) {
   std::cout << fmt::format("  {} speeds in {:.3f} s ({:.3f} ms per speed: steady state, exact linearisation, eigenvalues)\n",
                            sweep.size(), t_sweep, 1e3 * t_sweep / std::max<std::size_t>(1, sweep.size()));
   std::cout << fmt::format("  largest steady-state residual {:.2e}; lateral/in-plane coupling {:.1e}\n", max_res, max_coupling);
-  std::cout << fmt::format("  weave speed   v_w = {:.12f} m/s\n", cs.weave);
-  std::cout << fmt::format("  capsize speed v_c = {:.12f} m/s   ({} linearisations, {:.3f} s)\n", cs.capsize,
+  std::cout << fmt::format("  weave speed   v_w = {}\n", cs.weave.describe());
+  std::cout << fmt::format("  capsize speed v_c = {}   ({} linearisations, {:.3f} s)\n", cs.capsize.describe(),
                            cs.evaluations, t_roots);
-  if (std::isfinite(cs.weave) && std::isfinite(cs.capsize))
-    std::cout << fmt::format("  self-stable from {:.3f} to {:.3f} m/s\n", cs.weave, cs.capsize);
+  if (cs.self_stable())
+    std::cout << fmt::format("  self-stable from {:.3f} to {:.3f} m/s\n", cs.weave.value(), cs.capsize.value());
 
   const std::string dir = ensure_dir(o.out);
   const std::string base = dir + "/" + o.name;
@@ -314,19 +312,13 @@ int run_eig(const EigOptions& o) {
               {"v", "weave1_real", "weave1_imag", "weave2_real", "weave2_imag", "capsize_real", "capsize_imag",
                "castering_real", "castering_imag"},
               {v, wr0, wi0, wr1, wi1, cap, capi, cas, casi});
-    std::FILE* f = std::fopen((base + "_all_modes.csv").c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + base + "_all_modes.csv");
-    std::fprintf(f, "v,block,label,real,imag\n");
-    for (const auto& e : sweep)
-      for (const auto& m : e.modes)
-        std::fprintf(f, "%.17g,%s,%s,%.17g,%.17g\n", e.v, m.block.c_str(), m.label.c_str(), m.value.real(), m.value.imag());
-    std::fclose(f);
+    write_all_modes_csv(base + "_all_modes.csv", sweep);
     std::cout << "  wrote " << base << ".csv and " << base << "_all_modes.csv\n";
   }
   if (o.plot) {
     PlotSpec spec;
-    spec.title = fmt::format("Bicycle with tyres ({}): v_w = {:.3f} m/s, v_c = {:.3f} m/s", o.src.bicycle_name(),
-                             cs.weave, cs.capsize);
+    spec.title = fmt::format("Bicycle with tyres ({}): v_w = {}, v_c = {}", o.src.bicycle_name(), cs.weave.describe(3),
+                             cs.capsize.describe(3));
     spec.xlabel = "forward speed v [m/s]";
     spec.ylabel = "eigenvalue [1/s]: real parts solid, imaginary parts dashed";
     spec.zero_line = true;

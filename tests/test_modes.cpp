@@ -1,4 +1,5 @@
-// Mode labels by continuation (analysis/mode_tracking.hpp, vehicles/bicycle/bicycle_modes.hpp).
+// Mode labels by continuation (analysis/mode_tracking.hpp, vehicles/bicycle/bicycle_modes.hpp)
+// and the constant tyre stiffnesses at the model's own static loads (vehicles/bicycle/bicycle.hpp).
 //
 // The cases where labelling the four slowest lateral roots by |lambda| loses a mode (issue 7,
 // point 6): relaxation lengths of 0.02 m above 8 m/s, the Fisher bicycle on the default tyres
@@ -396,6 +397,90 @@ TEST(CharacteristicSpeed, IsAValueOrSaysItDoesNotExist) {
   } catch (const std::logic_error& e) {
     EXPECT_EQ(std::string(e.what()), "capsize speed v_c does not exist in [0.25, 10] m/s");
   }
+}
+
+// ---- static loads (issue 7, point 7) -------------------------------------------------------
+
+TEST(BicycleStaticLoads, ConstantStiffnessesUseTheModelsOwnSteadyStateLoads) {
+  const BicycleParameters b = BicycleParameters::benchmark();
+  const BicycleTyres t = default_tyres();
+  const auto p = parameters(b, t);
+  BikeSys sys(p);
+  using P = Bike::P;
+  for (double v : {1.0, 5.0, 10.0}) {
+    const SteadyState st = upright_steady_state(sys, v);
+    Eigen::Matrix<double, Bike::kNoutputs, 1> y;
+    ASSERT_EQ(sys.outputs(0, st.x.data(), y.data()), 0);
+    const double FzR = y[Bike::Out::FzR], FzF = y[Bike::Out::FzF];
+    EXPECT_NEAR(p[P::CaR], t.rear.Ca_per_load * FzR, 1e-12 * p[P::CaR]) << "v = " << v;
+    EXPECT_NEAR(p[P::CaF], t.front.Ca_per_load * FzF, 1e-12 * p[P::CaF]) << "v = " << v;
+    EXPECT_NEAR(p[P::CkR], t.rear.Ck_per_load * FzR, 1e-12 * p[P::CkR]) << "v = " << v;
+    EXPECT_NEAR(p[P::CgF], t.front.Cg_per_load * FzF, 1e-12 * p[P::CgF]) << "v = " << v;
+    // The weight is carried, and differently from the rigid bicycle.
+    const StaticLoads rigid = static_loads(b);
+    EXPECT_NEAR(FzR + FzF, rigid.rear + rigid.front, 1e-9);
+    EXPECT_GT(FzR - rigid.rear, 1.0);
+    if (v == 5.0)
+      std::printf("static loads: model rear %.4f N front %.4f N; rigid rear %.4f N front %.4f N\n", FzR, FzF,
+                  rigid.rear, rigid.front);
+  }
+}
+
+// Eigenvalues of the lateral block, sorted for comparison.
+std::vector<Complex> lateral_roots(BikeSys& sys, double v) {
+  Eigen::EigenSolver<Eigen::MatrixXd> es(lateral_block(sys, v), false);
+  std::vector<Complex> z(es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size());
+  std::sort(z.begin(), z.end(), [](Complex a, Complex b) { return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag(); });
+  return z;
+}
+double largest_difference(const std::vector<Complex>& a, const std::vector<Complex>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]) / std::max(1.0, std::abs(a[i])));
+  return d;
+}
+
+TEST(BicycleStaticLoads, ConstantStiffnessLinearisesAsTheLoadDependentTyre) {
+  // About upright running the slips vanish, so a stiffness C(Fz) linearises as the constant
+  // C(Fz0) at the steady load: with the model's own loads the constant and load-dependent
+  // tyres have the same eigenvalues, with the rigid bicycle's they do not.
+  // Default tyres, and very soft ones (deflecting 5 cm: loads 13 N off the rigid ones).
+  const BicycleParameters b = BicycleParameters::benchmark();
+  const BicycleTyres constant = default_tyres();
+  for (double stiffness : {1.0, 0.1}) {
+    const BicycleTyres c = stiffened(constant, stiffness);
+    BicycleTyres d = c;
+    d.rear.load_dependent = d.front.load_dependent = true;
+    BikeSys sc(parameters(b, c)), sd(parameters(b, d));
+    BikeSys rigid(detail::bicycle_parameters_at_loads<Bike>(b, c, static_loads(b)));
+    const StaticLoads own = model_static_loads<Bike>(sc.parameters());
+    std::printf("stiffness x%g: own loads rear %.3f N front %.3f N\n", stiffness, own.rear, own.front);
+    for (double v : {2.0, 5.0, 8.0}) {
+      const auto zc = lateral_roots(sc, v), zd = lateral_roots(sd, v), zr = lateral_roots(rigid, v);
+      EXPECT_LT(largest_difference(zc, zd), 1e-11) << "stiffness x" << stiffness << ", v = " << v;
+      EXPECT_GT(largest_difference(zr, zd), 1e-4) << "stiffness x" << stiffness << ", v = " << v;
+    }
+  }
+  BicycleTyres dependent = constant;
+  dependent.rear.load_dependent = dependent.front.load_dependent = true;
+  BikeSys sc(parameters(b, constant));
+  // The change of the characteristic speeds, rigid loads -> the model's own.
+  for (const auto& [name, tyres] : {std::pair<const char*, BicycleTyres>{"default tyres", constant},
+                                    {"sigma 0.02 m", relaxation_length(0.02)},
+                                    {"stiffness x0.1", stiffened(constant, 0.1)}}) {
+    BikeSys own(parameters(b, tyres));
+    BikeSys old(detail::bicycle_parameters_at_loads<Bike>(b, tyres, static_loads(b)));
+    const CharacteristicSpeeds cn = characteristic_speeds(own, 0.25, 10.0, 0.25);
+    const CharacteristicSpeeds co = characteristic_speeds(old, 0.25, 10.0, 0.25);
+    ASSERT_TRUE(cn.weave.exists() && cn.capsize.exists() && co.weave.exists() && co.capsize.exists());
+    std::printf("%s: rigid loads v_w = %.10f v_c = %.10f; own loads v_w = %.10f v_c = %.10f (change %+.3e, %+.3e)\n",
+                name, co.weave.value(), co.capsize.value(), cn.weave.value(), cn.capsize.value(),
+                cn.weave - co.weave, cn.capsize - co.capsize);
+  }
+  BikeSys sdep(parameters(b, dependent));
+  const CharacteristicSpeeds cd = characteristic_speeds(sdep, 0.25, 10.0, 0.25);
+  const CharacteristicSpeeds cc = characteristic_speeds(sc, 0.25, 10.0, 0.25);
+  EXPECT_NEAR(cd.weave, cc.weave, 1e-9);
+  EXPECT_NEAR(cd.capsize, cc.capsize, 1e-9);
 }
 
 }  // namespace

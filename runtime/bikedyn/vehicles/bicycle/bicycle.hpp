@@ -19,36 +19,44 @@
 
 namespace bikedyn {
 
-// Fills the model's parameter vector from a bicycle and its tyres; starts from the
-// model's defaults (saddle and head points).
+namespace detail {
+
+// The model's parameter vector from a bicycle and its tyres with the stiffnesses at the
+// given static loads; starts from the model's defaults (saddle and head points).
 template <class Model>
-typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParameters& b, const BicycleTyres& t) {
-  using Info = ModelInfo<Model>;
+typename OdeSystem<Model>::Params bicycle_parameters_at_loads(const BicycleParameters& b, const BicycleTyres& t,
+                                                              const StaticLoads& loads) {
+  using P = typename Model::P;
   using Params = typename OdeSystem<Model>::Params;
   Params p = Eigen::Map<const Params>(Model::p_defaults());
-  for (const char* n : BicycleParameters::names()) p[Info::p(n)] = b[n];
-  const StaticLoads loads = static_loads(b);
-  auto set_tyre = [&](const TyreData& d, const char* s, double load) {
-    auto P = [&](const std::string& base) -> double& { return p[Info::p(base + s)]; };
-    P("kz") = d.kz;
-    P("cz") = d.cz;
-    P("Ca") = d.load_dependent ? 0.0 : d.Ca_per_load * load;
-    P("Can") = d.load_dependent ? d.Ca_per_load : 0.0;
-    P("Ck") = d.load_dependent ? 0.0 : d.Ck_per_load * load;
-    P("Ckn") = d.load_dependent ? d.Ck_per_load : 0.0;
-    P("Cg") = d.Cg_per_load * load;
-    P("sa") = d.sigma_alpha;
-    P("sk") = d.sigma_kappa;
+  for (const char* n : BicycleParameters::names()) p[ModelInfo<Model>::p(n)] = b[n];
+  struct Wheel {
+    const TyreData& d;
+    double load;
+    int kz, cz, Ca, Can, Ck, Ckn, Cg, sa, sk;
   };
-  set_tyre(t.rear, "R", loads.rear);
-  set_tyre(t.front, "F", loads.front);
+  for (const Wheel& w : {Wheel{t.rear, loads.rear, P::kzR, P::czR, P::CaR, P::CanR, P::CkR, P::CknR, P::CgR, P::saR, P::skR},
+                         Wheel{t.front, loads.front, P::kzF, P::czF, P::CaF, P::CanF, P::CkF, P::CknF, P::CgF, P::saF,
+                               P::skF}}) {
+    p[w.kz] = w.d.kz;
+    p[w.cz] = w.d.cz;
+    p[w.Ca] = w.d.load_dependent ? 0.0 : w.d.Ca_per_load * w.load;
+    p[w.Can] = w.d.load_dependent ? w.d.Ca_per_load : 0.0;
+    p[w.Ck] = w.d.load_dependent ? 0.0 : w.d.Ck_per_load * w.load;
+    p[w.Ckn] = w.d.load_dependent ? w.d.Ck_per_load : 0.0;
+    p[w.Cg] = w.d.Cg_per_load * w.load;
+    p[w.sa] = w.d.sigma_alpha;
+    p[w.sk] = w.d.sigma_kappa;
+  }
   // The saddle force acts at the rear frame's centre of mass, the head point 0.7 m above it.
-  p[Model::P::xS] = b.xB;
-  p[Model::P::zS] = b.zB;
-  p[Model::P::xP] = b.xB;
-  p[Model::P::zP] = b.zB - 0.7;
+  p[P::xS] = b.xB;
+  p[P::zS] = b.zB;
+  p[P::xP] = b.xB;
+  p[P::zP] = b.zB - 0.7;
   return p;
 }
+
+}  // namespace detail
 
 // Scales the tyres towards rolling without slip: cornering, longitudinal and vertical
 // stiffnesses times s, relaxation lengths divided by s, vertical damping times sqrt(s)
@@ -214,6 +222,48 @@ SteadyState upright_steady_state(OdeSystem<Model>& sys, double v, int max_iterat
   out.residual = res;
   out.pitch = -U[1];
   return out;
+}
+
+// Vertical loads [N] of the model's own upright straight running, from its outputs FzR and
+// FzF. They differ from the rigid bicycle's (static_loads) because the tyres deflect: the
+// more loaded rear tyre deflects more, the bicycle pitches nose up (2.5e-3 rad for the
+// benchmark on the default tyres) about the rear axle, and its mass centre, about 0.55 m
+// above the axle, moves back 1.4 mm: rear 614.07 N and front 308.07 N against the rigid
+// 612.84 and 309.30 N. Upright straight running has no slip, so the loads do not depend on
+// the slip stiffnesses, nor on the speed (no roll, steer or yaw: no gyroscopic or
+// centrifugal terms); they are computed at kStaticLoadSpeed.
+constexpr double kStaticLoadSpeed = 5.0;  // [m/s]
+template <class Model>
+StaticLoads model_static_loads(const typename OdeSystem<Model>::Params& p) {
+  OdeSystem<Model> sys(p);
+  const SteadyState st = upright_steady_state(sys, kStaticLoadSpeed);
+  Eigen::Matrix<double, Model::kNoutputs, 1> y;
+  if (sys.outputs(0.0, st.x.data(), y.data()) != 0)
+    throw std::runtime_error(std::string("model_static_loads: outputs failed: ") + sys.last_error());
+  return {y[Model::Out::FzR], y[Model::Out::FzF]};
+}
+
+// Fills the model's parameter vector from a bicycle and its tyres. Constant stiffnesses
+// (load_dependent = 0) are the per-load values times the loads of the model's own upright
+// steady state, found by a fixed-point iteration: loads -> stiffnesses -> steady state ->
+// loads, from the rigid bicycle's static loads, until the loads repeat to round-off. (The
+// loads depend only on the vertical stiffnesses, so the second pass repeats the first.)
+// With these loads the linearisation about upright running is the load-dependent model's
+// (load_dependent = 1): there the slips vanish, so dC/dFz never enters.
+template <class Model>
+typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParameters& b, const BicycleTyres& t) {
+  StaticLoads loads = static_loads(b);
+  constexpr int kMaxIterations = 10;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    const StaticLoads next = model_static_loads<Model>(detail::bicycle_parameters_at_loads<Model>(b, t, loads));
+    const double change = std::max(std::fabs(next.rear - loads.rear), std::fabs(next.front - loads.front));
+    loads = next;
+    if (change <= 64 * std::numeric_limits<double>::epsilon() * (std::fabs(loads.rear) + std::fabs(loads.front)))
+      return detail::bicycle_parameters_at_loads<Model>(b, t, loads);
+  }
+  throw std::runtime_error("bicycle_model_parameters: the static loads of the upright steady state did not repeat "
+                           "within " + std::to_string(kMaxIterations) + " iterations (last: rear " +
+                           std::to_string(loads.rear) + " N, front " + std::to_string(loads.front) + " N)");
 }
 
 // The linearisation of the tyred bicycle about upright straight running, without the

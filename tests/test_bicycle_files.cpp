@@ -324,13 +324,13 @@ TEST(BicycleFiles, TheTyredModelRunsOnEveryFileWithWheels) {
     EXPECT_EQ(r.labelled, 20) << e.name;
     // Each speed found is where the labelled roots change sign.
     BikeSystem sys(bicycle_model_parameters<Bike>(b, default_tyres()));
-    if (std::isfinite(r.speeds.weave)) {
-      EXPECT_GT(bicycle_eigen(sys, r.speeds.weave - 1e-3).weave_real(), 0.0) << e.name;
-      EXPECT_LT(bicycle_eigen(sys, r.speeds.weave + 1e-3).weave_real(), 0.0) << e.name;
+    if (r.speeds.weave.exists()) {
+      EXPECT_GT(bicycle_eigen(sys, r.speeds.weave.value() - 1e-3).weave_real(), 0.0) << e.name;
+      EXPECT_LT(bicycle_eigen(sys, r.speeds.weave.value() + 1e-3).weave_real(), 0.0) << e.name;
     }
-    if (std::isfinite(r.speeds.capsize)) {
-      EXPECT_LT(bicycle_eigen(sys, r.speeds.capsize - 1e-3).capsize.real(), 0.0) << e.name;
-      EXPECT_GT(bicycle_eigen(sys, r.speeds.capsize + 1e-3).capsize.real(), 0.0) << e.name;
+    if (r.speeds.capsize.exists()) {
+      EXPECT_LT(bicycle_eigen(sys, r.speeds.capsize.value() - 1e-3).capsize.real(), 0.0) << e.name;
+      EXPECT_GT(bicycle_eigen(sys, r.speeds.capsize.value() + 1e-3).capsize.real(), 0.0) << e.name;
     }
   }
 }
@@ -351,8 +351,8 @@ TEST(BicycleFiles, PrintsTheTableOfCharacteristicSpeeds) {
     std::string tw = "no tyres (skate)", tc = tw;
     if (has_wheels(b)) {
       const TyredResult r = tyred(b);
-      tw = speed(r.speeds.weave);
-      tc = speed(r.speeds.capsize);
+      tw = r.speeds.weave.exists() ? speed(r.speeds.weave.value()) : speed(std::nan(""));
+      tc = r.speeds.capsize.exists() ? speed(r.speeds.capsize.value()) : speed(std::nan(""));
     }
     std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", e.name, speed(n.v_d), speed(n.v_w), speed(n.v_c), tw, tc);
     ++rows;

@@ -39,6 +39,11 @@ struct ModelInfo {
       if (n == Model::p_names()[i]) return true;
     return false;
   }
+  static bool has_input(const std::string& n) {
+    for (int i = 0; i < Model::kNinputs; ++i)
+      if (n == Model::inputs_names()[i]) return true;
+    return false;
+  }
   // Index of a variable in the full state x = [q, u, z].
   static int state(const std::string& n) {
     for (int i = 0; i < Model::kNq; ++i) if (n == Model::q_names()[i]) return i;

@@ -245,7 +245,11 @@ class CvodeIntegrator {
         check_flag(CVodeSetStopTime(cv_.get(), stop), "CVodeSetStopTime");
         own_fd_rhs_evals_ = 0;
       }
-      if (flag >= 0 && flag != CV_ROOT_RETURN && t_ < t_out) flag = advance(t_out);
+      // A breakpoint a rounding error before the output time (0.5 + 0.2 against 140 x 0.005)
+      // leaves nothing to integrate: CVODE would refuse the step (CV_TOO_CLOSE). The sample is
+      // recorded at the breakpoint.
+      const double close = 1e-12 * std::max(1.0, std::fabs(t_out));
+      if (flag >= 0 && flag != CV_ROOT_RETURN && t_out - t_ > close) flag = advance(t_out);
       if (flag < 0) {
         const char* err = system_.last_error();
         std::string message = "CVODE stopped (" + cvode_flag_name(flag) + ") at t = " +
@@ -263,7 +267,7 @@ class CvodeIntegrator {
                                                          " at t = " + std::to_string(t_) + " s)"
                                                    : "stop condition");
       }
-      if (t_ >= t_end) return finish(StopKind::kEndTime, "reached the end time t = " + std::to_string(t_end) + " s");
+      if (t_ >= t_end - close) return finish(StopKind::kEndTime, "reached the end time t = " + std::to_string(t_end) + " s");
     }
   }
 

@@ -2,3 +2,7 @@
 # term with its defaults, and the work of each term it adds (issue 12, point 1).
 bikedyn_test(test_motorcycle SOURCES test_motorcycle.cpp
   LIBS bikedyn_runtime bikedyn_model_motorcycle bikedyn_model_bicycle_relax)
+# Its time responses (issue 12, point 5): the LQ design, a steer pulse against the linearised
+# model, the lane-change rider, braking in a turn, a fall stopping the run.
+bikedyn_test(test_manoeuvres SOURCES test_manoeuvres.cpp
+  LIBS bikedyn_runtime bikedyn_model_motorcycle)

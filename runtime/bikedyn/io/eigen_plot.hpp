@@ -7,6 +7,7 @@
 
 #include "bikedyn/analysis/speed_sweep.hpp"
 
+#include <complex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,35 @@ std::vector<EigenvalueCurve> bicycle_plot_curves(const std::vector<double>& v, c
 // The benchmark's published eigenvalues (Meijaard et al. 2007, Table 2: weave real and
 // imaginary part, capsize, castering, no slip) from their CSV copy, as reference dots.
 std::vector<EigenvalueCurve> benchmark_reference_curves(const std::string& table2_csv);
+
+// The motorcycle literature's plots of straight running (e.g. Sharp 1971; Cossalter, Motorcycle
+// Dynamics, 2006, ch. 5): each labelled mode followed in speed, drawn as its real part against
+// speed, its frequency in Hz against speed, and its root locus (frequency against real part,
+// speed the parameter, a marker and a speed label at every multiple of label_step).
+struct ModeTrace {
+  std::string label;                          // e.g. "wobble"
+  std::string color;                          // "#rrggbb"
+  std::vector<double> v;                      // forward speeds [m/s], ascending
+  std::vector<std::complex<double>> first;    // the mode's root at each speed [1/s]
+  std::vector<std::complex<double>> second;   // its other root (empty for a one-root mode)
+  double width = 2.0;
+};
+
+struct ModeTracePlot {
+  std::string title;
+  std::vector<ModeTrace> modes;
+  std::vector<SpeedMark> marks;  // e.g. the crossing speeds, on the plots against speed
+  double v_min = 0.0, v_max = 10.0;
+  double label_step = 10.0;      // root locus: speed labels every label_step m/s
+};
+
+// Real parts against speed (both roots of a mode where they differ: two real roots).
+bool plot_real_parts(const ModeTracePlot& plot, const std::string& png, std::string* why);
+// Damped natural frequency |Im|/(2 pi) [Hz] against speed, where a mode oscillates.
+bool plot_frequencies(const ModeTracePlot& plot, const std::string& png, std::string* why);
+// Root locus: |Im|/(2 pi) [Hz] against the real part [1/s], both roots of a mode in the upper
+// half-plane, the speed marked every label_step m/s.
+bool plot_root_locus(const ModeTracePlot& plot, const std::string& png, std::string* why);
 
 // Writes `png` through gnuplot (see plot.hpp: no shell, every label quoted, an earlier plot kept
 // unless this one succeeds); false with *why set if that failed.

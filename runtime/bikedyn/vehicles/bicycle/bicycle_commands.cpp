@@ -4,6 +4,7 @@
 #include "bikedyn/vehicles/bicycle/bicycle_modes.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle_scenarios.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle_turn.hpp"
+#include "bikedyn/vehicles/motorcycle/motorcycle_modes.hpp"
 #include "turn_output.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
@@ -299,6 +300,9 @@ struct EigOptions {
   // tyre, no-slip (whipple_commands.cpp), both in one plot, or motorcycle (the model built on
   // the tyred bicycle, with --machine for its own parameters)
   std::string model = "tyre";
+  // Whether the range and name were given: the motorcycle's defaults differ (5 to 70 m/s,
+  // eig_motorcycle).
+  bool v_min_given = false, v_max_given = false, name_given = false;
 };
 
 // What a sweep took and found, printed.
@@ -362,8 +366,16 @@ EigenvaluePlot eigen_plot(const EigOptions& o, const std::vector<double>& v, con
 // (root finding on the tracked modes), the CSV files, the plot.
 template <class Model>
 int run_tyred_eig(const EigOptions& o);
+template <class Model>
+int run_motorcycle_eig(const EigOptions& o);
 
-int run_eig(const EigOptions& o) {
+int run_eig(const EigOptions& given) {
+  EigOptions o = given;
+  if (o.model == "motorcycle") {
+    if (!o.v_min_given) o.v_min = 5.0;
+    if (!o.v_max_given) o.v_max = 70.0;
+    if (!o.name_given) o.name = "eig_motorcycle";
+  }
   check_speed_sweep(o.v_min, o.v_max, o.dv, 100001);
   // Options of the tyred model only: refused, never ignored, where the no-slip model runs.
   if (o.model != "motorcycle" && !o.src.machine_file.empty())
@@ -381,7 +393,7 @@ int run_eig(const EigOptions& o) {
   if (o.model == "no-slip")
     return run_no_slip_eig(
         {o.src.bicycle_file, o.src.strict_inertia, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
-  return o.model == "motorcycle" ? run_tyred_eig<Moto>(o) : run_tyred_eig<Bike>(o);
+  return o.model == "motorcycle" ? run_motorcycle_eig<Moto>(o) : run_tyred_eig<Bike>(o);
 }
 
 template <class Model>
@@ -408,6 +420,95 @@ int run_tyred_eig(const EigOptions& o) {
   write_all_modes_csv(base + "_all_modes.csv", sweep);
   std::cout << "  wrote " << base << ".csv and " << base << "_all_modes.csv\n";
   if (o.plot) write_plot(eigen_plot(o, speeds, sweep, cs), base + ".png");
+  return 0;
+}
+
+// The motorcycle's straight running (issue 12, point 3): weave, wobble and capsize followed
+// from the seed by continuation in speed, every crossing of their real parts through zero by
+// root finding, the CSV files and the motorcycle literature's plots (real part and frequency
+// against speed, root locus).
+template <class Model>
+int run_motorcycle_eig(const EigOptions& o) {
+  OdeSystem<Model> sys(o.src.template parameters<Model>());
+  const std::string machine = o.src.bicycle_name() + (o.src.machine_file.empty() ? "" : ", " + o.src.machine_file);
+  std::cout << fmt::format("Eigenvalues of the motorcycle ({}, tyres: {}{}), {} to {} m/s\n", machine,
+                           o.src.tyres().source, o.src.stiffness != 1.0 ? fmt::format(", stiffness x{}", o.src.stiffness) : "",
+                           o.v_min, o.v_max);
+  const std::vector<double> speeds = speed_grid(o.v_min, o.v_max, o.dv, true);
+  const auto t0 = std::chrono::steady_clock::now();
+  const MotorcycleSweep sw = motorcycle_eigen_sweep(sys, speeds);
+  const double t_all = seconds_since(t0);
+  double max_res = 0, max_coupling = 0;
+  for (const auto& e : sw.points) {
+    max_res = std::max(max_res, e.steady_residual);
+    max_coupling = std::max(max_coupling, e.block_coupling);
+  }
+  const auto& seed = sw.seed;
+  std::cout << fmt::format("  labels seeded at {} m/s (tyres stiffened x{:g} to name weave, capsize, castering); "
+                           "wobble {:.3f}{:+.3f}i 1/s, share of steer and front-tyre slip {:.2f} (next tyre "
+                           "oscillation {:.2f})\n",
+                           seed.modes.speed, seed.modes.stiffness, seed.modes.spectrum.values[kWobbleMode].real(),
+                           seed.modes.spectrum.values[kWobbleMode].imag(), seed.wobble_share, seed.next_share);
+  std::cout << fmt::format("  {} speeds, {} linearisations in {:.3f} s ({:.3f} ms per speed, seed and crossings "
+                           "included); {} continuation steps halved, {} left unclear\n",
+                           speeds.size(), sw.stats.evaluations + sw.crossing_evaluations, t_all,
+                           1e3 * t_all / static_cast<double>(speeds.size()), sw.stats.refinements, sw.stats.unresolved);
+  std::cout << fmt::format("  largest steady-state residual {:.2e}; lateral/in-plane coupling {:.1e}\n", max_res,
+                           max_coupling);
+  std::cout << "  crossings of the real part through zero (Brent's method on the tracked mode):\n";
+  for (const auto& m : stability_modes()) {
+    bool any = false;
+    for (const auto& c : sw.crossings) {
+      if (c.mode != m.name) continue;
+      any = true;
+      std::cout << fmt::format("    {:<8} v = {:.6f} m/s  becomes {:<8} (root {:.4f}{:+.4f}i 1/s, {:.3f} Hz)\n", c.mode,
+                               c.v, c.direction > 0 ? "unstable" : "stable", c.root.real(), c.root.imag(),
+                               c.root.imag() / (2 * M_PI));
+    }
+    if (!any) {
+      const double r = mode_real_part(sw.spectra.front(), m);
+      std::cout << fmt::format("    {:<8} no crossing in [{}, {}] m/s: {} throughout\n", m.name, speeds.front(),
+                               speeds.back(), r > 0 ? "unstable" : "stable");
+    }
+  }
+
+  const std::string base = output_path(ensure_dir(o.out), o.name, "");
+  write_eigenvalue_csv(base + ".csv", speeds, motorcycle_mode_curves(sw));
+  write_all_modes_csv(base + "_all_modes.csv", sw.points);
+  write_crossings_csv(base + "_crossings.csv", sw);
+  std::cout << "  wrote " << base << ".csv (weave, wobble, capsize, castering), " << base << "_all_modes.csv, " << base
+            << "_crossings.csv\n";
+  if (o.plot) {
+    ModeTracePlot pl;
+    pl.v_min = speeds.front();
+    pl.v_max = speeds.back();
+    const struct {
+      const char* name;
+      int first, count;
+      const char* color;
+    } traces[] = {{"weave", kWeaveMode, 2, "#1f77b4"}, {"wobble", kWobbleMode, 2, "#ff7f0e"},
+                  {"capsize", kCapsizeMode, 1, "#d62728"}};
+    for (const auto& t : traces) {
+      ModeTrace m{t.name, t.color, speeds, {}, {}};
+      for (const auto& s : sw.spectra) {
+        std::complex<double> a = s.values[t.first], b = t.count > 1 ? s.values[t.first + 1] : a;
+        if (a.imag() < 0) std::swap(a, b);
+        m.first.push_back(a);
+        if (t.count > 1) m.second.push_back(b);
+      }
+      pl.modes.push_back(m);
+    }
+    for (const auto& c : sw.crossings)
+      pl.marks.push_back({fmt::format("{} {} {:.2f}", c.mode, c.direction > 0 ? "unstable" : "stable", c.v), c.v});
+    const std::string what = fmt::format("Motorcycle ({})", machine);
+    std::string why;
+    pl.title = what + ": real parts of weave, wobble, capsize";
+    report_plot(plot_real_parts(pl, base + ".png", &why), base + ".png", why);
+    pl.title = what + ": frequencies of weave and wobble";
+    report_plot(plot_frequencies(pl, base + "_frequency.png", &why), base + "_frequency.png", why);
+    pl.title = what + ": root locus, speed " + fmt::format("{:g} to {:g} m/s", speeds.front(), speeds.back());
+    report_plot(plot_root_locus(pl, base + "_locus.png", &why), base + "_locus.png", why);
+  }
   return 0;
 }
 
@@ -663,20 +764,31 @@ void add_bicycle_commands(CommandContext& ctx) {
         "eig", "Eigenvalues against forward speed of the bicycle with tyres, labelled by mode, with the weave and "
                "capsize speeds located by root finding. Writes CSV and a PNG in the style of the benchmark paper.");
     o->src.add_options(c);
-    add_number(c, "--v-min", o->v_min, {0.0, 100.0, "m/s", false, true}, "lowest speed")->capture_default_str();
-    add_number(c, "--v-max", o->v_max, kBicycleSpeed, "highest speed")->capture_default_str();
+    add_number(c, "--v-min", o->v_min, {0.0, 100.0, "m/s", false, true}, "lowest speed (--model motorcycle: 5)")
+        ->capture_default_str();
+    add_number(c, "--v-max", o->v_max, kBicycleSpeed, "highest speed (--model motorcycle: 70)")->capture_default_str();
     add_number(c, "--dv", o->dv, kSpeedStep, "speed step")->capture_default_str();
-    add_output_name(c, "--name", o->name, "base name of the output files (a plain file name inside the output folder)")->capture_default_str();
+    add_output_name(c, "--name", o->name,
+                    "base name of the output files (a plain file name inside the output folder; --model motorcycle: "
+                    "eig_motorcycle)")
+        ->capture_default_str();
     add_output_folder(c, "-o,--out", o->out, "output folder")->capture_default_str();
     c->add_flag("--all-modes", o->all_modes, "plot the tyres' modes too (wide vertical range)");
     c->add_option("--model", o->model,
                   "tyre: the bicycle with tyres; no-slip: the Whipple bicycle rolling without slip (benchmark "
                   "form); both: the two in one plot; motorcycle: the motorcycle model (toroidal tyres with trail, "
-                  "steering damper, air), its own parameters from --machine")
+                  "steering damper, air), its own parameters from --machine: weave, wobble and capsize followed "
+                  "in speed, every stability crossing, PNGs of real part and frequency against speed and the root "
+                  "locus")
         ->check(CLI::IsMember({"tyre", "no-slip", "both", "motorcycle"}))
         ->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
-    ctx.add(c, [o]() { return run_eig(*o); });
+    ctx.add(c, [o, c]() {
+      o->v_min_given = c->count("--v-min") > 0;
+      o->v_max_given = c->count("--v-max") > 0;
+      o->name_given = c->count("--name") > 0;
+      return run_eig(*o);
+    });
   }
 }
 

@@ -55,3 +55,9 @@ bikedyn_warnings(bench_fmu)
 add_executable(bench_step_jacobians bench_step_jacobians.cpp)
 target_link_libraries(bench_step_jacobians PRIVATE bikedyn_runtime bikedyn_model_bicycle_relax benchmark::benchmark)
 bikedyn_warnings(bench_step_jacobians)
+
+# The motorcycle's straight running (issue 12, point 3): a 1,001-speed eigenvalue sweep with
+# weave, wobble and capsize followed in speed, against one right-hand side in the same run.
+add_executable(bench_motorcycle_eig bench_motorcycle_eig.cpp)
+target_link_libraries(bench_motorcycle_eig PRIVATE bikedyn_runtime bikedyn_model_motorcycle benchmark::benchmark)
+bikedyn_warnings(bench_motorcycle_eig)

@@ -33,6 +33,13 @@ std::vector<double> speeds() {
   return v;
 }
 
+// Not inlined, so that callgrind can count the instructions of one call:
+//   valgrind --tool=callgrind --toggle-collect='*rhs_once*' bench_motorcycle_eig
+//     --benchmark_filter=Rhs --benchmark_min_time=0     (two calls: the check and one iteration)
+//   valgrind --tool=callgrind --toggle-collect='*motorcycle_eigen_sweep*' bench_motorcycle_eig
+//     --benchmark_filter='Sweep1001$' --benchmark_min_time=0     (one sweep)
+__attribute__((noinline)) int rhs_once(MotoSys& sys, const double* x, double* xd) { return sys.rhs(0.0, x, xd); }
+
 void BM_MotorcycleRhs(benchmark::State& st) {
   MotoSys sys(round_tyres());
   const SteadyState s = upright_steady_state(sys, 30.0);
@@ -43,9 +50,9 @@ void BM_MotorcycleRhs(benchmark::State& st) {
   x[Moto::X::delta] = 0.01;
   x[Moto::X::delta_rate] = 0.1;
   MotoSys::State xd;
-  if (sys.rhs(0.0, x.data(), xd.data()) != 0) st.SkipWithError(sys.last_error());
+  if (rhs_once(sys, x.data(), xd.data()) != 0) st.SkipWithError(sys.last_error());
   for (auto _ : st) {
-    benchmark::DoNotOptimize(sys.rhs(0.0, x.data(), xd.data()));
+    benchmark::DoNotOptimize(rhs_once(sys, x.data(), xd.data()));
     benchmark::ClobberMemory();
   }
 }

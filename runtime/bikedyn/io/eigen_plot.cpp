@@ -125,11 +125,15 @@ bool plot_root_locus(const ModeTracePlot& plot, const std::string& png, std::str
     if (second_differs(m)) spec.series.push_back({"", re2, hz2, "lines", 1, m.color, m.width});
     // Markers at the grid speeds nearest each multiple of label_step inside the sweep, and at
     // the sweep's ends.
+    // A mode that is real throughout lies on the axis, its labels on top of each other: the
+    // ends only.
+    bool oscillates = false;
+    for (const auto& z : m.first) oscillates |= z.imag() != 0.0;
     std::vector<std::size_t> marked;
     if (!m.v.empty()) {
       marked.push_back(0);
-      for (double target = std::ceil(m.v.front() / plot.label_step) * plot.label_step; target <= m.v.back();
-           target += plot.label_step) {
+      for (double target = std::ceil(m.v.front() / plot.label_step) * plot.label_step;
+           oscillates && target <= m.v.back(); target += plot.label_step) {
         std::size_t best = 0;
         for (std::size_t k = 1; k < m.v.size(); ++k)
           if (std::fabs(m.v[k] - target) < std::fabs(m.v[best] - target)) best = k;

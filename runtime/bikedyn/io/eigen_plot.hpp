@@ -76,7 +76,7 @@ bool plot_real_parts(const ModeTracePlot& plot, const std::string& png, std::str
 // Damped natural frequency |Im|/(2 pi) [Hz] against speed, where a mode oscillates.
 bool plot_frequencies(const ModeTracePlot& plot, const std::string& png, std::string* why);
 // Root locus: |Im|/(2 pi) [Hz] against the real part [1/s], both roots of a mode in the upper
-// half-plane, the speed marked every label_step m/s.
+// half-plane, the speed marked every label_step m/s (a mode real throughout: at the ends only).
 bool plot_root_locus(const ModeTracePlot& plot, const std::string& png, std::string* why);
 
 // Writes `png` through gnuplot (see plot.hpp: no shell, every label quoted, an earlier plot kept

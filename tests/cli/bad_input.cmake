@@ -157,6 +157,7 @@ bad_input(eig-machine-crown "parameter rhoF = 0.4 m \\(from .*machine_crown.txt:
 bad_input(eig-machine-trail "parameter 'tpR' = 0.2 \\(from .*machine_trail.txt:1\\) is out of range" eig --model motorcycle --machine ${WORK}/machine_trail.txt --no-plot)
 bad_input(eig-motorcycle-drag "parameter 'CdA' = -1 \\(from --param CdA=-1\\) is out of range" eig --model motorcycle -p CdA=-1 --no-plot)
 # The motorcycle's own range (5 to 70 m/s unless given), and a speed where drag has lifted the front wheel.
+bad_input(eig-motorcycle-all-modes "--all-modes applies to --model tyre and both" eig --model motorcycle --all-modes --no-plot)
 bad_input(eig-motorcycle-range "--v-max 4 m/s must exceed --v-min 5 m/s" eig --model motorcycle --v-max 4 --no-plot)
 bad_input(eig-motorcycle-wheel-lifts "no upright steady state at v = 37.55 m/s .*front 0.7 N: a wheel is leaving the road" eig --model motorcycle -p CdA=0.4 --no-plot)
 bad_input(eig-param-no-slip "--param applies to the tyred model only" eig --model no-slip -p c=-0.05 --no-plot)

@@ -59,7 +59,8 @@ struct Case {
 };
 std::vector<Case> machines() {
   return {{"benchmark_round_tyres", round_tyres(), 70.0},
-          {"motorcycle test machine", test::motorcycle_test_params(), kTestMachineMaxSpeed}};
+          {"motorcycle test machine", test::motorcycle_test_params(), kTestMachineMaxSpeed},
+          {"motorcycle defaults (the tyred bicycle)", test::motorcycle_as_bicycle_params(), 70.0}};
 }
 
 bool same_mode(const BicycleModeSeed& seed, int i, int j) { return seed.group[i] == seed.group[j]; }
@@ -261,6 +262,28 @@ TEST(MotorcycleAsBicycle, LabelledEigenvaluesEqualTheTyredBicycles) {
                                   (1.0 + std::abs(b.spectra[k].values[i])));
   std::printf("largest relative eigenvalue difference, 5-70 m/s: %.2e\n", worst);
   EXPECT_LT(worst, 1e-10);
+  // Against the bicycle's own analysis (bicycle_eigen_sweep): weave, capsize and castering the
+  // same roots; the wobble is the root the bicycle calls "tyre lateral", and the bicycle's
+  // "wobble" is this analysis's other tyre oscillation (the two rules differ: see
+  // motorcycle_modes.hpp).
+  const std::vector<BicycleEigen> own = bicycle_eigen_sweep(bike, v);
+  double worst_own = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    for (int i = 0; i < 4; ++i)
+      worst_own = std::max(worst_own, std::abs(m.spectra[k].values[i] - own[k].modes[i].value) /
+                                          (1.0 + std::abs(own[k].modes[i].value)));
+    const std::complex<double> w = m.spectra[k].values[kWobbleMode];
+    double nearest = INFINITY;
+    std::string label;
+    for (const auto& r : own[k].modes)
+      if (std::abs(r.value - w) < nearest) {
+        nearest = std::abs(r.value - w);
+        label = r.label;
+      }
+    EXPECT_EQ(label, "tyre lateral") << "v = " << v[k];
+    worst_own = std::max(worst_own, nearest / (1.0 + std::abs(w)));
+  }
+  EXPECT_LT(worst_own, 1e-10);
   ASSERT_EQ(m.crossings.size(), b.crossings.size());
   for (std::size_t n = 0; n < m.crossings.size(); ++n) {
     EXPECT_EQ(m.crossings[n].mode, b.crossings[n].mode);

@@ -372,6 +372,9 @@ int run_motorcycle_eig(const EigOptions& o);
 int run_eig(const EigOptions& given) {
   EigOptions o = given;
   if (o.model == "motorcycle") {
+    if (o.all_modes)
+      throw std::invalid_argument("--all-modes applies to --model tyre and both (the bicycle's plot): the motorcycle's "
+                                  "eig_motorcycle_all_modes.csv holds every root at every speed");
     if (!o.v_min_given) o.v_min = 5.0;
     if (!o.v_max_given) o.v_max = 70.0;
     if (!o.name_given) o.name = "eig_motorcycle";

@@ -15,7 +15,7 @@
 //     and front-tyre slip (delta, delta', alphaF) at the seed: the front frame oscillating about
 //     the steer axis on the front tyre's lateral flexibility, the motorcycle literature's
 //     wobble (Sharp 1971; Cossalter, Motorcycle Dynamics, 2006, ch. 5). On the benchmark
-//     bicycle 0.76 against 0.59; followed in speed it stays a steer-dominated oscillation
+//     bicycle 0.75 against 0.60 (0.76 against 0.59 on round tyres); followed in speed it stays a steer-dominated oscillation
 //     (8-11 Hz) over the whole range, and it is the one that loses stability.
 // The wobble's two roots are put at mode indices kWobbleMode, kWobbleMode + 1, so that it is
 // named at every speed by the index that continuation keeps, never by an ordering.

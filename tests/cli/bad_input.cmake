@@ -162,6 +162,10 @@ bad_input(moto-sim-lane-end "the lane change ends at 3.5 s, at or after the end 
 bad_input(moto-sim-lean "--lean: 80 is out of range" simulate motorcycle --preset brake-in-turn --lean 80 --no-plot)
 bad_input(moto-sim-pulse-input "T_rear" simulate motorcycle --preset steer-20 --pulse T_rear:1:0.5:0.1 --no-plot)
 bad_input(moto-sim-crown "parameter rhoF = 0.4 m \\(from .*machine_crown.txt:2\\) must lie in \\[0, rF\\)" simulate motorcycle --machine ${WORK}/machine_crown.txt --no-plot)
+# The motorcycle's own range (5 to 70 m/s unless given), and a speed where drag has lifted the front wheel.
+bad_input(eig-motorcycle-all-modes "--all-modes applies to --model tyre and both" eig --model motorcycle --all-modes --no-plot)
+bad_input(eig-motorcycle-range "--v-max 4 m/s must exceed --v-min 5 m/s" eig --model motorcycle --v-max 4 --no-plot)
+bad_input(eig-motorcycle-wheel-lifts "no upright steady state at v = 37.55 m/s .*front 0.7 N: a wheel is leaving the road" eig --model motorcycle -p CdA=0.4 --no-plot)
 bad_input(eig-param-no-slip "--param applies to the tyred model only" eig --model no-slip -p c=-0.05 --no-plot)
 bad_input(eig-param-both "--param applies to the tyred model only" eig --model both -p mB=90 --no-plot)
 bad_input(eig-tyres-no-slip "--tyres has no effect on --model no-slip" eig --model no-slip --tyres ${WORK}/tyres_soft.txt --no-plot)

@@ -6,3 +6,7 @@ bikedyn_test(test_motorcycle SOURCES test_motorcycle.cpp
 # model, the lane-change rider, braking in a turn, a fall stopping the run.
 bikedyn_test(test_manoeuvres SOURCES test_manoeuvres.cpp
   LIBS bikedyn_runtime bikedyn_model_motorcycle)
+# Straight running (issue 12, point 3): weave, wobble and capsize followed in speed, their
+# stability crossings, and the rho = 0 motorcycle against the tyred bicycle.
+bikedyn_test(test_motorcycle_modes SOURCES test_motorcycle_modes.cpp
+  LIBS bikedyn_runtime bikedyn_model_motorcycle bikedyn_model_bicycle_relax)

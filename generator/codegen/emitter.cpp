@@ -222,12 +222,22 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
     for (const auto& s : r.of(SymbolKind::kParameter)) found |= s.name == name;
     if (!found) throw std::runtime_error(prefix + ": tunable parameter '" + name + "' is not a parameter");
   }
-  // The rider-head motion, where the model has the kernel: 12 rows in groups of three.
+  // The rider-head motion, where the model has the kernel: head_motion's 12 rows in groups of
+  // three (the bicycle), or head_cues, whose rows the model's head_cues table names.
   const codegen::KernelArray* head = nullptr;
+  std::string head_kernel;
   for (const auto& gk : kernels)
-    if (gk.spec.name == "head_motion") head = &gk.spec.arrays.at(0);
-  if (head && (head->rows != 12 || head->cols != 1 || head->row_names.size() != 12))
+    if (gk.spec.name == "head_motion" || gk.spec.name == "head_cues") {
+      if (head) throw std::runtime_error(prefix + ": both head_motion and head_cues; an FMU publishes one");
+      head = &gk.spec.arrays.at(0);
+      head_kernel = gk.spec.name;
+    }
+  const bool cues = head_kernel == "head_cues";
+  if (head && !cues && (head->rows != 12 || head->cols != 1 || head->row_names.size() != 12))
     throw std::runtime_error(prefix + ": head_motion must be 12 x 1 with named rows");
+  if (cues && (head->rows != static_cast<int>(m.head_cues.size()) || head->cols != 1))
+    throw std::runtime_error(prefix + ": head_cues must have one row for each entry of the model's head_cues");
+  const int nhead = head ? head->rows : 0;
 
   std::vector<FmuVariable> vars;
   auto add = [&](FmuVariable v) {
@@ -260,7 +270,11 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
   const int vr_out = static_cast<int>(vars.size());
   for (const auto& o : m.outputs) add({o.name, o.unit, o.description, "output", "continuous", "", "", -1, false});
   const int vr_head = static_cast<int>(vars.size());
-  if (head) {
+  if (cues) {
+    for (const auto& c : m.head_cues)
+      add({"head_" + c.name, c.unit, c.description + " (motion cueing; head_cues kernel)", "output", "continuous", "",
+           "", -1, false});
+  } else if (head) {
     static const char* const what[4] = {"acceleration", "specific force (acceleration - gravity)",
                                         "angular velocity", "angular acceleration"};
     static const char* const units[4] = {"m/s^2", "m/s^2", "rad/s", "rad/s^2"};
@@ -328,7 +342,7 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
     std::vector<GiNaC::ex> rates;
     for (SymbolKind kind : {SymbolKind::kSpeedRate, SymbolKind::kAuxiliary})
       for (const auto& sym : r.of(kind)) rates.push_back(sym.symbol);
-    for (int i = 0; i < 12; ++i) {
+    for (int i = 0; i < nhead; ++i) {
       const GiNaC::ex& e = head->entries.at(static_cast<std::size_t>(i));
       std::set<int> d = deps_of({e});
       bool uses_rates = false;
@@ -474,6 +488,16 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
   // The glue the generic wrapper (runtime/fmi/) is compiled with: sizes, names, offsets.
   data g = d;
   g.set("has_head", head != nullptr);
+  g.set("has_head_cues", cues);
+  g.set("head_comment",
+        cues ? fmt::format("/* The rider-head cueing outputs ({}: specific force, angular velocity and angular\n"
+                           " * acceleration in rear-frame axes, head position and velocity in road axes), from the\n"
+                           " * head_cues kernel at the accelerations u'. */",
+                           nhead)
+             : std::string("/* The rider-head motion outputs (12: acceleration, specific force, angular velocity,\n"
+                           " * angular acceleration), from the head_motion kernel at the accelerations u'. */"));
+  g.set("nhead", std::to_string(nhead));
+  g.set("head_kernel", head_kernel);
   g.set("parameters_settable", !baked);
   std::string tunable;
   for (const auto& s : r.of(SymbolKind::kParameter))
@@ -700,6 +724,8 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     }
   }
   for (const auto& o : m.outputs) digest = fingerprint_mix(digest, o.name + ":" + o.unit + ":" + o.description);
+  for (const auto& o : m.head_cues)
+    digest = fingerprint_mix(digest, "head_cues:" + o.name + ":" + o.unit + ":" + o.description);
   for (int qi : m.quaternions) digest = fingerprint_mix(digest, static_cast<std::uint64_t>(qi));
   digest = fingerprint_mix(digest, static_cast<std::uint64_t>(m.dependent_speeds));
   for (int qi : m.dependent_coordinates) digest = fingerprint_mix(digest, static_cast<std::uint64_t>(qi));
@@ -745,7 +771,12 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
 
   // Tables.
   data tables = list(), table_kinds = list(), default_kinds = list();
-  for (const auto& tk : kTables) {
+  // The standard tables, then the head cueing signals' where the model declares them.
+  std::vector<TableKind> table_list(std::begin(kTables), std::end(kTables));
+  if (!m.head_cues.empty())
+    table_list.push_back({"head_cues", "HEAD_CUE", "Rider-head cueing signals: the rows of the head_cues kernel",
+                          SymbolKind::kAuxiliary, false, "Cue"});
+  for (const auto& tk : table_list) {
     data t;
     t.set("kind", tk.kind);
     t.set("KIND", tk.KIND);
@@ -765,7 +796,8 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
       entries << e;
     };
     if (tk.symbols == SymbolKind::kAuxiliary) {
-      for (const auto& o : m.outputs) add_entry(o.name, o.unit, o.description, 0.0);
+      for (const auto& o : std::string(tk.kind) == "head_cues" ? m.head_cues : m.outputs)
+        add_entry(o.name, o.unit, o.description, 0.0);
     } else {
       for (const auto& s : r.of(tk.symbols)) {
         double def = s.default_value;
@@ -921,6 +953,9 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     data st = common;
     st.set("has_z", r.size(SymbolKind::kState) > 0);
     st.set("has_inputs", r.size(SymbolKind::kInput) > 0);
+    bool has_cues = false;
+    for (const auto& gk : kernels) has_cues |= gk.spec.name == "head_cues";
+    st.set("has_head_cues", has_cues);
     const GeneratedKernel* sj = nullptr;
     for (const auto& gk : kernels)
       if (gk.spec.name == "step_jacobians") sj = &gk;

@@ -35,6 +35,11 @@ struct ModelDefinition {
   std::vector<GiNaC::ex> coordinate_rates;  // nq
   std::vector<GiNaC::ex> state_rates;       // nz
   std::vector<ModelOutput> outputs;
+  // Motion cueing at the rider's head (where a model declares them): the rows of its
+  // `head_cues` kernel, whose expressions may contain the accelerations a = u' (the
+  // registry's auxiliary vector). Their names, units and descriptions become the header's
+  // head_cues tables, the C stepper's cue function and the FMU's head_* outputs.
+  std::vector<ModelOutput> head_cues;
 
   std::vector<int> quaternions;             // q index of the scalar part of each unit quaternion
   std::vector<std::string> notes;           // conventions, shown in the generated header

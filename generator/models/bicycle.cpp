@@ -324,21 +324,66 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
     const Vec3 gravity_B = mech::transpose(R_NB) * Vec3(0, 0, -g);
     const Vec3 accel = subs(acc.c, to_a);
     const Vec3 alpha = subs(Vec3(dt(wx), dt(wy), dt(wz)), to_a);
-    codegen::KernelArray arr;
-    arr.name = "head";
-    arr.description = "head-point motion";
-    arr.rows = 12;
-    arr.entries = {accel[0], accel[1], accel[2],
-                   accel[0] - gravity_B[0], accel[1] - gravity_B[1], accel[2] - gravity_B[2],
-                   wx, wy, wz, alpha[0], alpha[1], alpha[2]};
-    arr.row_names = {"ax", "ay", "az", "fx", "fy", "fz", "wx", "wy", "wz", "alphax", "alphay", "alphaz"};
-    def.extra_kernels.push_back(
-        {"head_motion",
-         "Rider-head point motion in rear-frame axes (x forward, y left, z up) for accelerations "
-         "u' = a: acceleration [m/s^2] (0-2), specific force = acceleration - gravity (3-5), "
-         "angular velocity [rad/s] (6-8), angular acceleration [rad/s^2] (9-11).",
-         {arr},
-         true});
+    if (!motorcycle) {
+      codegen::KernelArray arr;
+      arr.name = "head";
+      arr.description = "head-point motion";
+      arr.rows = 12;
+      arr.entries = {accel[0], accel[1], accel[2],
+                     accel[0] - gravity_B[0], accel[1] - gravity_B[1], accel[2] - gravity_B[2],
+                     wx, wy, wz, alpha[0], alpha[1], alpha[2]};
+      arr.row_names = {"ax", "ay", "az", "fx", "fy", "fz", "wx", "wy", "wz", "alphax", "alphay", "alphaz"};
+      def.extra_kernels.push_back(
+          {"head_motion",
+           "Rider-head point motion in rear-frame axes (x forward, y left, z up) for accelerations "
+           "u' = a: acceleration [m/s^2] (0-2), specific force = acceleration - gravity (3-5), "
+           "angular velocity [rad/s] (6-8), angular acceleration [rad/s^2] (9-11).",
+           {arr},
+           true});
+    } else {
+      // What a motion platform's washout filter reads (specific force and angular velocity
+      // in the rider's axes, B's) and what its visuals read (the head's place and velocity
+      // on the road, N's axes). The specific force is what an accelerometer at the head
+      // fixed in B would read: a - g, with a the point's acceleration in N.
+      const Vec3 head_position = position(Vector(B, r_head));
+      const Vec3 head_velocity = mech::express(v_head, N).c;
+      const char* const axis[3] = {"x", "y", "z"};
+      const char* const b_axis[3] = {"rear-frame x axis (forward)", "rear-frame y axis (left)",
+                                     "rear-frame z axis (up)"};
+      const char* const n_axis[3] = {"road x", "road y (left)", "road z (up)"};
+      for (int i = 0; i < 3; ++i)
+        def.head_cues.push_back({std::string("f") + axis[i], "m/s^2",
+                                 std::string("head specific force (acceleration - gravity) along the ") + b_axis[i],
+                                 accel[i] - gravity_B[i]});
+      const ex w_B_[3] = {wx, wy, wz};
+      for (int i = 0; i < 3; ++i)
+        def.head_cues.push_back({std::string("w") + axis[i], "rad/s",
+                                 std::string("rear-frame angular velocity about its ") + b_axis[i], w_B_[i]});
+      for (int i = 0; i < 3; ++i)
+        def.head_cues.push_back({std::string("alpha") + axis[i], "rad/s^2",
+                                 std::string("rear-frame angular acceleration about its ") + b_axis[i], alpha[i]});
+      for (int i = 0; i < 3; ++i)
+        def.head_cues.push_back({axis[i], "m", std::string("head position, ") + n_axis[i], head_position[i]});
+      for (int i = 0; i < 3; ++i)
+        def.head_cues.push_back({std::string("v") + axis[i], "m/s", std::string("head velocity, ") + n_axis[i],
+                                 head_velocity[i]});
+      codegen::KernelArray arr;
+      arr.name = "cues";
+      arr.description = "head cueing signals, in the order of the head_cues tables";
+      arr.rows = static_cast<int>(def.head_cues.size());
+      for (const auto& c : def.head_cues) {
+        arr.entries.push_back(c.expr);
+        arr.row_names.push_back(c.name);
+      }
+      def.extra_kernels.push_back(
+          {"head_cues",
+           "Motion-cueing signals at the rider-head point (xP, zP) for accelerations u' = a: specific "
+           "force = acceleration - gravity [m/s^2] (0-2), angular velocity [rad/s] (3-5) and angular "
+           "acceleration [rad/s^2] (6-8) of the rear frame, all in rear-frame axes (x forward, y left, z "
+           "up); head position [m] (9-11) and velocity [m/s] (12-14) in road axes (x, y, z up).",
+           {arr},
+           true});
+    }
   }
   // Tunable in an FMU: the tyres' force laws and the saddle and head points.
   for (const char* s : {"R", "F"})

@@ -105,6 +105,9 @@ std::vector<std::size_t> kernel_array_sizes(const std::string& name) {
   // The rider's head: acceleration, specific force, angular velocity and acceleration, 3 each
   // (generator/models/bicycle.cpp).
   if (name == "head_motion") return {12};
+  // The motorcycle's cueing signals: specific force, angular velocity and acceleration in
+  // rear-frame axes, head position and velocity in road axes, 3 each.
+  if (name == "head_cues") return {15};
   return {};
 }
 

@@ -16,6 +16,7 @@
 // over a step (a zero-order hold, as a control loop delivers them).
 #pragma once
 
+#include "bikedyn/core/head_cues.hpp"
 #include "bikedyn/core/ode_system.hpp"
 
 #include <Eigen/Dense>
@@ -84,6 +85,10 @@ class RealTimeStepper {
   double time() const { return t_; }
   // The model's outputs at the current state and last inputs.
   int outputs(double* y) { return sys_.outputs(t_, x_.data(), y); }
+  // The rider-head cueing signals at the current state and last inputs (models with the
+  // head_cues kernel; see core/head_cues.hpp): after a step, the signals at its end. One
+  // right-hand side and the kernel; no heap, no throw.
+  int head_cues(double* cues) { return bikedyn::head_cues(sys_, t_, x_.data(), cues); }
   const char* last_error() const { return sys_.last_error(); }
   System& system() { return sys_; }
 

@@ -40,6 +40,12 @@ add_executable(bench_realtime_steppers bench_realtime_steppers.cpp)
 target_link_libraries(bench_realtime_steppers PRIVATE bikedyn_runtime bikedyn_model_bicycle_relax)
 bikedyn_warnings(bench_realtime_steppers)
 
+# The motorcycle's C stepper with and without the rider-head cueing signals, interleaved: wall
+# time per step, and (callgrind_steps.sh) instructions per step (issue 12, point 6).
+add_executable(bench_motorcycle_cues bench_motorcycle_cues.cpp)
+target_link_libraries(bench_motorcycle_cues PRIVATE bikedyn_runtime bikedyn_model_motorcycle)
+bikedyn_warnings(bench_motorcycle_cues)
+
 # A 1 ms Co-Simulation step through the FMUs' FMI 2.0 and 3.0 interfaces against the native C
 # stepper in one run, and the FMU archive sizes (issue 10).
 add_executable(bench_fmu bench_fmu.cpp)

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Instructions per step of the C++ and the C stepper of the tyred bicycle (callgrind, every
-# step counted on its own): median and worst over N steps (default 10000).
+# step counted on its own): median and worst over N steps (default 10000). Any benchmark that
+# takes --callgrind N and names its dumps works the same way (bench_fmu, bench_motorcycle_cues).
 #   tests/benchmarks/callgrind_steps.sh build/tests/benchmarks/bench_realtime_steppers [N]
 set -eu
 bench=$1

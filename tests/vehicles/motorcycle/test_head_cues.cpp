@@ -232,9 +232,10 @@ TEST(MotorcycleHeadCues, InASteadyTurnTheSignalsAreARigidRotationAboutTheVertica
       const double tilt = std::atan(std::fabs(t.yaw_rate) * v_head.dot(heading) / p[P::g]);
       const double lean_rear = t.lean;
       std::printf("v %4.1f lean %4.1f: yaw rate %.4f rad/s, w = (%.5f, %.5f, %.5f) rad/s (|dw| %.1e of r), "
-                  "f = (%.4f, %.4f, %.4f) m/s^2 (|df| %.1e of g), effective lean %.4f deg = lean - tilt %.4f deg "
+                  "f = (%.4f, %.4f, %.4f) m/s^2 (|f|/g %.4f, |df| %.1e of g), effective lean %.4f deg = lean - tilt %.4f deg "
                   "(diff %.1e rad), |alpha| %.1e\n",
-                  v, lean, t.yaw_rate, c[Cue::wx], c[Cue::wy], c[Cue::wz], dw, c[Cue::fx], c[Cue::fy], c[Cue::fz], df,
+                  v, lean, t.yaw_rate, c[Cue::wx], c[Cue::wy], c[Cue::wz], dw, c[Cue::fx], c[Cue::fy], c[Cue::fz],
+                  cue3(c, Cue::fx).norm() / p[P::g], df,
                   effective / kDeg, (lean_rear - tilt) / kDeg, effective - (lean_rear - tilt),
                   cue3(c, Cue::alphax).norm());
       EXPECT_LT(dw, 1e-12);

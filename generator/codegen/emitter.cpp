@@ -492,8 +492,10 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
   g.set("head_comment",
         cues ? fmt::format("/* The rider-head cueing outputs ({}: specific force, angular velocity and angular\n"
                            " * acceleration in rear-frame axes, head position and velocity in road axes), from the\n"
-                           " * head_cues kernel at the accelerations u'. */",
-                           nhead)
+                           " * head_cues kernel at the accelerations u'; the native stepper's own function for them\n"
+                           " * (the tests compare the two). */\n"
+                           "#define fmu_stepper_head_cues {}_stepper_head_cues",
+                           nhead, prefix)
              : std::string("/* The rider-head motion outputs (12: acceleration, specific force, angular velocity,\n"
                            " * angular acceleration), from the head_motion kernel at the accelerations u'. */"));
   g.set("nhead", std::to_string(nhead));

@@ -531,6 +531,27 @@ static int run_checks(const char* dir2, const char* dir3, const char* reference)
     d = max_abs_diff(native, fmu, FMU_NX * n);
     printf("FMI 2.0 CS, 1 ms steps, %d steps: largest state difference from the native C stepper %.3g\n", n, d);
     CHECK(d == 0.0, "FMI 2.0 CS differs from the native stepper by %.3g", d);
+#ifdef fmu_stepper_head_cues
+    {
+      /* The head cueing outputs after the last step: the native stepper's head_cues at the same
+       * state and inputs, bit for bit (the same kernels in the same order). */
+      fmu_stepper st;
+      double in[FMU_NINPUTS_ALLOC], native_cues[FMU_NHEAD], fmu_cues[FMU_NHEAD];
+      unsigned vr[FMU_NHEAD];
+      fmu_stepper_init(&st, sc.p);
+      st.t = n * h;
+      memcpy(st.x, native + (size_t)(n - 1) * FMU_NX, sizeof st.x);
+      inputs_at(&sc, (n - 1) * h + 0.5 * h, in);
+      CHECK(fmu_stepper_head_cues(&st, in, native_cues) == 0, "native head cues");
+      for (int i = 0; i < FMU_NHEAD; ++i) vr[i] = (unsigned)(FMU_VR_HEAD + i);
+      CHECK(a2.get_real(c, vr, FMU_NHEAD, fmu_cues) == fmi2OK, "fmi2GetReal of the head cues");
+      d = max_abs_diff(native_cues, fmu_cues, FMU_NHEAD);
+      printf("FMI 2.0 CS: the %d head cueing outputs after the last step differ from the native stepper's by %.3g "
+             "(specific force %.6g, %.6g, %.6g m/s^2)\n",
+             FMU_NHEAD, d, fmu_cues[0], fmu_cues[1], fmu_cues[2]);
+      CHECK(d == 0.0, "head cues differ from the native stepper's by %.3g", d);
+    }
+#endif
     if (sc.n_samples > 0) {
       const double peak = peak_roll(&sc);
       printf("FMI 2.0 CS, 1 ms: roll error against CVODE (rtol 1e-11) %.3g = %.3g of the peak roll %.4g rad\n",

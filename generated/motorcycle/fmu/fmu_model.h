@@ -46,7 +46,9 @@ typedef motorcycle_stepper fmu_stepper;
 
 /* The rider-head cueing outputs (15: specific force, angular velocity and angular
  * acceleration in rear-frame axes, head position and velocity in road axes), from the
- * head_cues kernel at the accelerations u'. */
+ * head_cues kernel at the accelerations u'; the native stepper's own function for them
+ * (the tests compare the two). */
+#define fmu_stepper_head_cues motorcycle_stepper_head_cues
 #define FMU_NHEAD 15
 #define fmu_head_motion motorcycle_head_cues
 

@@ -350,6 +350,7 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
       const char* const axis[3] = {"x", "y", "z"};
       const char* const b_axis[3] = {"rear-frame x axis (forward)", "rear-frame y axis (left)",
                                      "rear-frame z axis (up)"};
+      const char* const own_axis[3] = {"own x axis (forward)", "own y axis (left)", "own z axis (up)"};
       const char* const n_axis[3] = {"road x", "road y (left)", "road z (up)"};
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("f") + axis[i], "m/s^2",
@@ -358,10 +359,10 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
       const ex w_B_[3] = {wx, wy, wz};
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("w") + axis[i], "rad/s",
-                                 std::string("rear-frame angular velocity about its ") + b_axis[i], w_B_[i]});
+                                 std::string("rear-frame angular velocity about its ") + own_axis[i], w_B_[i]});
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("alpha") + axis[i], "rad/s^2",
-                                 std::string("rear-frame angular acceleration about its ") + b_axis[i], alpha[i]});
+                                 std::string("rear-frame angular acceleration about its ") + own_axis[i], alpha[i]});
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({axis[i], "m", std::string("head position, ") + n_axis[i], head_position[i]});
       for (int i = 0; i < 3; ++i)

@@ -10,3 +10,8 @@ bikedyn_test(test_manoeuvres SOURCES test_manoeuvres.cpp
 # stability crossings, and the rho = 0 motorcycle against the tyred bicycle.
 bikedyn_test(test_motorcycle_modes SOURCES test_motorcycle_modes.cpp
   LIBS bikedyn_runtime bikedyn_model_motorcycle bikedyn_model_bicycle_relax)
+# The rider-head cueing signals (head_cues kernel, core/head_cues.hpp, the C stepper's
+# motorcycle_stepper_head_cues; issue 12, point 6): finite differences of a CVODE run, rest,
+# steady turns, the C stepper against the C++ one.
+bikedyn_test(test_head_cues SOURCES test_head_cues.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  LIBS bikedyn_runtime bikedyn_model_motorcycle)

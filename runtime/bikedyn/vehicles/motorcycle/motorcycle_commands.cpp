@@ -2,6 +2,7 @@
 // steer-torque pulse, a lane change with a rider steering by torque, and braking in a turn,
 // as CSV and PNGs, a fall, a lifted wheel or the end of braking stopping the run cleanly.
 #include "bikedyn/vehicles/motorcycle/motorcycle_scenarios.hpp"
+#include "bikedyn/core/head_cues.hpp"
 #include "bicycle_source.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
@@ -137,26 +138,23 @@ int run_simulate_motorcycle(const MotorcycleSimulateOptions& o) {
   std::vector<std::pair<std::string, std::vector<double>>> extra;
   for (int j = 0; j < Moto::kNinputs; ++j) extra.push_back({std::string("input_") + Moto::inputs_names()[j], run.inputs[j]});
   {
-    std::vector<std::vector<double>> head(12, std::vector<double>(r.samples()));
+    // The rider-head cueing signals (core/head_cues.hpp) with the inputs the machine got.
+    constexpr int kNc = MOTORCYCLE_HEAD_CUE_COUNT_;
+    std::vector<std::vector<double>> cues(kNc, std::vector<double>(r.samples()));
     OdeSystem<Moto>& sys = sim.system();
-    Eigen::Matrix<double, OdeSystem<Moto>::kN, 1> xd;
-    Eigen::Matrix<double, 12, 1> h;
     double in[Moto::kNinputs];
     sys.set_inputs([&in](double, const double*, double* w) {
       for (int j = 0; j < Moto::kNinputs; ++j) w[j] = in[j];
     });
+    double c[kNc];
     for (std::size_t k = 0; k < r.samples(); ++k) {
-      const double* x = &r.x[k * r.n_state];
       for (int j = 0; j < Moto::kNinputs; ++j) in[j] = run.inputs[j][k];
-      sys.rhs(r.t[k], x, xd.data());
-      Moto::head_motion(r.t[k], x, x + Moto::kNq, x + Moto::kNq + Moto::kNu, in, sys.parameters().data(),
-                        xd.data() + Moto::kNq, h.data());
-      for (int j = 0; j < 12; ++j) head[j][k] = h[j];
+      if (head_cues(sys, r.t[k], &r.x[k * r.n_state], c) != 0)
+        throw std::runtime_error(fmt::format("head cues at t = {} s failed: {}", r.t[k], sys.last_error()));
+      for (int j = 0; j < kNc; ++j) cues[j][k] = c[j];
     }
     sys.set_inputs(nullptr);
-    const char* head_names[12] = {"head_ax", "head_ay", "head_az", "head_fx", "head_fy", "head_fz",
-                                  "head_wx", "head_wy", "head_wz", "head_alphax", "head_alphay", "head_alphaz"};
-    for (int j = 0; j < 12; ++j) extra.push_back({head_names[j], head[j]});
+    for (int j = 0; j < kNc; ++j) extra.push_back({std::string("head_") + Moto::head_cues_names()[j], cues[j]});
   }
   if (!run.path.empty()) extra.push_back({"path_y", run.path});
   if (!run.commanded.empty()) extra.push_back({"rider_command", run.commanded});

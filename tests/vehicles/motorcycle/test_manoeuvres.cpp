@@ -212,5 +212,38 @@ TEST(MotorcycleManoeuvres, AFallStopsTheRunAndKeepsItsOutput) {
   std::printf("fall at 2 m/s: stopped at %.3f s after %zu samples: %s\n", r.t_stop, r.samples(), r.message.c_str());
 }
 
+
+// Coasting without drive, the motorcycle's own terms on that cannot do work (crown radii, a
+// steering damper, drag) and the ones that can off (camber thrust, the pneumatic trail's
+// aligning moment and lift, whose power has no sign): the energy output never rises.
+TEST(MotorcycleEnergy, NeverIncreasesWhileCoasting) {
+  using P = Moto::P;
+  MotoSys::Params p = motorcycle_test_params();
+  p[P::CgR] = p[P::CgF] = 0.0;
+  p[P::tpR] = p[P::tpF] = 0.0;
+  p[P::ClA] = 0.0;
+  SolverOptions so;
+  so.rtol = 1e-11;
+  so.atol = 1e-12;
+  MotoSim sim(p, so);
+  const SteadyState s = upright_steady_state(sim.system(), 10.0);
+  EXPECT_GT(s.drive_torque, 0.0);
+  sim.system().set_inputs(nullptr);  // the drive torque released: coasting
+  MotoSim::State x = s.x;
+  x[ModelInfo<Moto>::state("wx")] = 0.5;
+  x[ModelInfo<Moto>::state("delta_rate")] = 1.0;
+  const SimulationResult r = sim.run(x, 0.0, 5.0, 0.01);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const int ie = ModelInfo<Moto>::output("energy");
+  double worst_rise = 0;
+  for (std::size_t k = 1; k < r.samples(); ++k) worst_rise = std::max(worst_rise, r.output(k, ie) - r.output(k - 1, ie));
+  std::printf("coasting from 10 m/s for %.1f s: energy %.3f J -> %.3f J, largest rise between samples %.2e J\n",
+              r.t.back(), r.output(0, ie), r.output(r.samples() - 1, ie), worst_rise);
+  // About 5700 J; rtol 1e-11 leaves errors of order 1e-7 J a sample. A rise above 1e-6 J
+  // would be a modelling error.
+  EXPECT_LT(worst_rise, 1e-6);
+  EXPECT_LT(r.output(r.samples() - 1, ie), r.output(0, ie) - 1.0) << "drag, damper and tyres must dissipate";
+}
+
 }  // namespace
 }  // namespace bikedyn::test

@@ -36,6 +36,8 @@ std::vector<double> speeds() {
 // Not inlined, so that callgrind can count the instructions of one call:
 //   valgrind --tool=callgrind --toggle-collect='*rhs_once*' bench_motorcycle_eig
 //     --benchmark_filter=Rhs --benchmark_min_time=0     (two calls: the check and one iteration)
+//   valgrind --tool=callgrind --toggle-collect='*jacobian_once*' bench_motorcycle_eig
+//     --benchmark_filter=Jacobian --benchmark_min_time=0
 //   valgrind --tool=callgrind --toggle-collect='*motorcycle_eigen_sweep*' bench_motorcycle_eig
 //     --benchmark_filter='Sweep1001$' --benchmark_min_time=0     (one sweep)
 __attribute__((noinline)) int rhs_once(MotoSys& sys, const double* x, double* xd) { return sys.rhs(0.0, x, xd); }
@@ -53,6 +55,28 @@ void BM_MotorcycleRhs(benchmark::State& st) {
   if (rhs_once(sys, x.data(), xd.data()) != 0) st.SkipWithError(sys.last_error());
   for (auto _ : st) {
     benchmark::DoNotOptimize(rhs_once(sys, x.data(), xd.data()));
+    benchmark::ClobberMemory();
+  }
+}
+
+__attribute__((noinline)) int jacobian_once(MotoSys& sys, const double* x, double* J) {
+  return sys.jacobian(0.0, x, J);
+}
+
+// The exact 23 x 23 Jacobian dx'/dx (the fused step_jacobians kernel, the LLT and its solves),
+// at the state of BM_MotorcycleRhs.
+void BM_MotorcycleJacobian(benchmark::State& st) {
+  MotoSys sys(round_tyres());
+  const SteadyState s = upright_steady_state(sys, 30.0);
+  Eigen::VectorXd x = s.x;
+  x[Moto::X::qx] = 0.01;
+  x.segment<4>(Moto::X::qw).normalize();
+  x[Moto::X::delta] = 0.01;
+  x[Moto::X::delta_rate] = 0.1;
+  MotoSys::Jacobian J;
+  if (jacobian_once(sys, x.data(), J.data()) != 0) st.SkipWithError(sys.last_error());
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(jacobian_once(sys, x.data(), J.data()));
     benchmark::ClobberMemory();
   }
 }
@@ -84,6 +108,7 @@ void BM_MotorcycleEigenSweep1001WithCrossings(benchmark::State& st) { sweep(st, 
 }  // namespace
 
 BENCHMARK(BM_MotorcycleRhs);
+BENCHMARK(BM_MotorcycleJacobian);
 BENCHMARK(BM_MotorcycleUprightSteadyState)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MotorcycleEigenSweep1001)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MotorcycleEigenSweep1001WithCrossings)->Unit(benchmark::kMillisecond);

@@ -335,6 +335,15 @@ MotorcycleRun<Model> run_motorcycle_scenario(Simulator<Model>& sim, const Motorc
   if (sc.kind == ScenarioKind::kLaneChange)  // where the previewed reference starts and ends
     edges.insert(edges.end(), {sc.lane.start - sc.rider.preview, sc.lane.start + sc.lane.duration - sc.rider.preview});
   const PathRider<Model>* rider = out.rider ? &*out.rider : nullptr;
+  // The input law below points into `out`: it and the stops are cleared on every way out,
+  // a throw included, so that no later run of sim reads them.
+  struct Reset {
+    Simulator<Model>& sim;
+    ~Reset() {
+      sim.system().set_inputs(nullptr);
+      sim.clear_stops();
+    }
+  } reset{sim};
   const BrakeInTurn brake = sc.brake;
   const ScenarioKind kind = sc.kind;
   sys.set_inputs([held, pulses, rider, brake, kind, iT, iD, iF, brake_front, brake_rear](double t, const double* x,
@@ -373,8 +382,6 @@ MotorcycleRun<Model> run_motorcycle_scenario(Simulator<Model>& sim, const Motorc
     if (rider) out.commanded[k] = held[iT] + rider->command(r.t[k], x);
     if (sc.kind == ScenarioKind::kLaneChange) out.path[k] = sc.lane.offset(r.t[k]);
   }
-  sys.set_inputs(nullptr);
-  sim.clear_stops();
   return out;
 }
 

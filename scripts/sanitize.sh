@@ -35,7 +35,7 @@ cmake -S . -B "$build" \
 
 # Every target but the allocation-counting executables (see above) and GiNaC's agreement suite,
 # whose tests are left to the Release run (below): building it would be work for nothing.
-excluded_targets="test_allocations test_realtime test_whipple_simulation test_ginac_agreement"
+excluded_targets="test_allocations test_realtime test_whipple_simulation test_head_cues_allocations test_ginac_agreement"
 targets=$(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
   grep -v -x -E "all|clean|depend|edit_cache|rebuild_cache|install|list_install_components|test|regenerate|${excluded_targets// /|}")
 echo "sanitize.sh: building $(echo "$targets" | wc -w) targets (not: $excluded_targets)"

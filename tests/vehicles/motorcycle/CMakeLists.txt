@@ -13,5 +13,10 @@ bikedyn_test(test_motorcycle_modes SOURCES test_motorcycle_modes.cpp
 # The rider-head cueing signals (head_cues kernel, core/head_cues.hpp, the C stepper's
 # motorcycle_stepper_head_cues; issue 12, point 6): finite differences of a CVODE run, rest,
 # steady turns, the C stepper against the C++ one.
-bikedyn_test(test_head_cues SOURCES test_head_cues.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+bikedyn_test(test_head_cues SOURCES test_head_cues.cpp
+  LIBS bikedyn_runtime bikedyn_model_motorcycle)
+# ... and in the loop, without allocating (interposes the allocation functions: left out of the
+# sanitizer build, scripts/sanitize.sh).
+bikedyn_test(test_head_cues_allocations SOURCES test_head_cues_allocations.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS bikedyn_runtime bikedyn_model_motorcycle)

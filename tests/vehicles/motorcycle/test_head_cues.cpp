@@ -12,13 +12,13 @@
 //     rate resolved in the leaned frame, the specific force is the centripetal acceleration of
 //     the head's velocity minus gravity, and the ratio of its lateral to its vertical component
 //     is the lean less the tilt of the resultant at the head's radius;
-//   - the plain-C stepper's cueing signals equal the C++ stepper's to round-off, and neither
-//     allocates in the loop.
+//   - the plain-C stepper's cueing signals equal the C++ stepper's to round-off (that neither
+//     allocates in the loop: test_head_cues_allocations.cpp, an executable of its own, which the
+//     sanitizer build leaves out as it does every allocation-counting one).
 #include "bikedyn/core/head_cues.hpp"
 #include "bikedyn/integrate/realtime_stepper.hpp"
 #include "bikedyn/integrate/simulator.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle_turn.hpp"
-#include "support/allocation_counter.hpp"
 #include "vehicles/motorcycle/motorcycle_machine.hpp"
 
 #include "motorcycle.hpp"
@@ -297,30 +297,6 @@ TEST(MotorcycleHeadCues, CStepperCuesEqualTheCxxStepperCues) {
   EXPECT_EQ(motorcycle_stepper_head_cues(&s, nullptr, nullptr), -2);
   const double bad[Moto::kNinputs] = {std::nan(""), 0, 0, 0};
   EXPECT_EQ(motorcycle_stepper_head_cues(&s, bad, c), -2);
-}
-
-TEST(MotorcycleHeadCues, TheLoopWithCuesAllocatesNothing) {
-  const MotoSys::Params p = test::motorcycle_test_params();
-  MotoSys sys(p);
-  const SteadyState st = upright_steady_state(sys, 10.0);
-  RealTimeStepper<MotoSys> cxx(MotoSys{p});
-  ASSERT_TRUE(cxx.reset(st.x));
-  static motorcycle_stepper s;
-  ASSERT_EQ(motorcycle_stepper_init(&s, p.data()), 0);
-  ASSERT_EQ(motorcycle_stepper_reset(&s, 0.0, st.x.data()), 0);
-  double in[Moto::kNinputs] = {0.5, 0.0, st.drive_torque, 0.0};
-  double c1[kNcue], c2[kNcue];
-  int status = 0;
-  const auto counts = test::count_allocations([&] {
-    for (int k = 0; k < 200; ++k) {
-      status |= cxx.step(1e-3, in);
-      status |= cxx.head_cues(c1);
-      status |= motorcycle_stepper_step(&s, 1e-3, in);
-      status |= motorcycle_stepper_head_cues(&s, in, c2);
-    }
-  });
-  EXPECT_EQ(status, 0);
-  EXPECT_EQ(counts.allocations(), 0) << test::allocation_sites();
 }
 
 TEST(MotorcycleHeadCues, TablesNameEverySignalWithItsUnit) {

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <unordered_map>
 
 namespace bikegen::codegen {
 
@@ -210,6 +211,50 @@ struct FmuVariable {
   bool has_deps = false;
 };
 
+// Which of a fixed list of symbols occur in expressions. GiNaC's ex::has walks an expression as
+// a tree, once for every symbol asked about: on a model whose forcing shares subexpressions
+// heavily (a tyre model's), that walk visits shared nodes once per path and was most of the
+// FMU files' time. This walks each node once (memoised on the node), for all symbols at once.
+// Same answers as ex::has(symbol): a node holds a symbol if it is that symbol or one of its
+// operands op(i) holds it.
+class SymbolOccurrence {
+ public:
+  explicit SymbolOccurrence(const std::vector<GiNaC::ex>& symbols) {
+    for (std::size_t i = 0; i < symbols.size(); ++i) {
+      if (!GiNaC::is_a<GiNaC::symbol>(symbols[i]))
+        throw std::logic_error("SymbolOccurrence: entry " + std::to_string(i) + " is not a symbol");
+      index_.emplace(symbols[i], i);
+    }
+    count_ = symbols.size();
+  }
+  // Bit i is set where symbols[i] occurs in e.
+  const std::vector<bool>& of(const GiNaC::ex& e) {
+    auto found = memo_.find(&GiNaC::ex_to<GiNaC::basic>(e));  // the node's own object, shared by its copies
+    if (found != memo_.end()) return found->second.second;
+    std::vector<bool> bits(count_, false);
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto it = index_.find(e);
+      if (it != index_.end()) bits[it->second] = true;
+    } else {
+      for (std::size_t k = 0; k < e.nops(); ++k) {
+        const std::vector<bool>& child = of(e.op(k));
+        for (std::size_t i = 0; i < count_; ++i)
+          if (child[i]) bits[i] = true;
+      }
+    }
+    // The memo keeps e alive, so a node that op() built afresh is not freed and its address
+    // cannot be reused by another node while the memo stands.
+    auto [it, inserted] = memo_.emplace(&GiNaC::ex_to<GiNaC::basic>(e), std::make_pair(e, std::move(bits)));
+    (void)inserted;
+    return it->second.second;
+  }
+
+ private:
+  std::size_t count_ = 0;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index_;
+  std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, std::vector<bool>>> memo_;
+};
+
 void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const std::string& parameter_mode,
                      std::uint64_t model_digest, const std::string& model_what, const EmitOptions& opt,
                      const std::vector<GeneratedKernel>& kernels) {
@@ -317,14 +362,21 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
     int k = vr_in;
     for (const auto& sym : r.of(SymbolKind::kInput)) knowns.push_back({sym.symbol, k++});
   }
+  // The rate symbols (u' and the auxiliary vector) follow the knowns in one occurrence table.
+  std::vector<GiNaC::ex> rates;
+  for (SymbolKind kind : {SymbolKind::kSpeedRate, SymbolKind::kAuxiliary})
+    for (const auto& sym : r.of(kind)) rates.push_back(sym.symbol);
+  std::vector<GiNaC::ex> watched;
+  for (const auto& kv : knowns) watched.push_back(kv.first);
+  watched.insert(watched.end(), rates.begin(), rates.end());
+  SymbolOccurrence occurs(watched);
   auto deps_of = [&](const std::vector<GiNaC::ex>& exprs) {
     std::set<int> d;
-    for (const auto& [symbol, index] : knowns)
-      for (const auto& e : exprs)
-        if (e.has(symbol)) {
-          d.insert(index);
-          break;
-        }
+    for (const auto& e : exprs) {
+      const std::vector<bool>& bits = occurs.of(e);
+      for (std::size_t i = 0; i < knowns.size(); ++i)
+        if (bits[i]) d.insert(knowns[i].second);
+    }
     return d;
   };
   auto set_deps = [&](int index, const std::set<int>& d) {
@@ -339,14 +391,12 @@ void write_fmu_files(const ModelDefinition& m, const std::string& prefix, const 
     set_deps(vr_out + static_cast<int>(i), deps_of({m.outputs[i].expr}));
   if (head) {
     // The kernel's multiplier a (= u') is the registry's auxiliary vector a0, a1, ...
-    std::vector<GiNaC::ex> rates;
-    for (SymbolKind kind : {SymbolKind::kSpeedRate, SymbolKind::kAuxiliary})
-      for (const auto& sym : r.of(kind)) rates.push_back(sym.symbol);
     for (int i = 0; i < nhead; ++i) {
       const GiNaC::ex& e = head->entries.at(static_cast<std::size_t>(i));
       std::set<int> d = deps_of({e});
       bool uses_rates = false;
-      for (const auto& a : rates) uses_rates |= e.has(a);
+      const std::vector<bool>& bits = occurs.of(e);
+      for (std::size_t k = knowns.size(); k < watched.size(); ++k) uses_rates |= bits[k];
       if (uses_rates) d.insert(accel_deps.begin(), accel_deps.end());
       set_deps(vr_head + i, d);
     }

@@ -608,7 +608,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     return na >= 1 && std::find(args.begin(), args.end(), b) != args.end();
   };
 
-  // Max-heap on (count, then smallest key first).
+  // Max-heap on (count, then smallest key first), lazy: an entry whose count is out of date
+  // is re-queued with the current count when it reaches the top. Invariant: every pair with
+  // count >= 2 has an entry with at least its count, so a current top is the pair with the
+  // highest count (then smallest key) of all. A count that rises is queued once per
+  // extraction, with its final value (`risen`), not once per step: pushing at every step
+  // filled the heap with entries that were out of date when popped (374,046 pops for 1,081
+  // extractions in wheel_torus_mf's largest kernel) and was the largest single cost of
+  // the whole regeneration.
   using Entry = std::pair<int, Key>;
   auto cmp = [](const Entry& x, const Entry& y) {
     if (x.first != y.first) return x.first < y.first;
@@ -629,6 +636,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
 
   int extracted = 0;
   std::vector<int> users;
+  std::vector<Key> risen;  // the pairs whose count rose in this extraction
   while (!heap.empty()) {
     auto [count, key] = heap.top();
     heap.pop();
@@ -638,6 +646,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       if (it->second.count >= 2) heap.push({it->second.count, key});
       continue;
     }
+    risen.clear();
     // The current holders, ascending (stale entries and repeats dropped).
     users.clear();
     for (int u : it->second.users)
@@ -670,10 +679,11 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
         std::sort(others.begin(), others.end());
         others.erase(std::unique(others.begin(), others.end()), others.end());
         for (int x : others) {
-          Pair& pr = pairs[key_of(list_op, std::min(x, pair_node), std::max(x, pair_node))];
+          const Key k = key_of(list_op, std::min(x, pair_node), std::max(x, pair_node));
+          Pair& pr = pairs[k];
           ++pr.count;
           pr.users.push_back(p);
-          if (pr.count >= 2) heap.push({pr.count, key_of(list_op, std::min(x, pair_node), std::max(x, pair_node))});
+          risen.push_back(k);
         }
       }
     }
@@ -705,8 +715,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
           Pair& p = pairs[k];
           ++p.count;
           p.users.push_back(u);
-          if (p.count >= 2) heap.push({p.count, k});
+          risen.push_back(k);
         }
+    }
+    std::sort(risen.begin(), risen.end());
+    risen.erase(std::unique(risen.begin(), risen.end()), risen.end());
+    for (Key k : risen) {
+      auto p = pairs.find(k);
+      if (p != pairs.end() && p->second.count >= 2) heap.push({p->second.count, k});
     }
   }
   return extracted;

@@ -580,21 +580,26 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     return (op == Op::kAdd ? shared_in_add : shared_in_mul)[id] != 0;
   };
   std::vector<Key> keys;  // scratch
-  // The distinct pairs of node `id` that may be shared.
+  std::vector<int> members;  // scratch
+  // The distinct pairs of node `id` that may be shared, ascending. The arguments that may
+  // pair are sorted first (a few dozen), so the pairs come out in order with repeats
+  // skipped: sorting the pairs themselves (quadratic in number) was a sixth of the time.
   auto pairs_of = [&](int id) -> const std::vector<Key>& {
     keys.clear();
-    const auto& a = nodes_[id].args;
+    members.clear();
     const Op op = nodes_[id].op;
     const bool mul = op == Op::kMul;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if ((mul && unit_number(a[i])) || !shareable(op, a[i])) continue;
-      for (std::size_t j = i + 1; j < a.size(); ++j) {
-        if ((mul && unit_number(a[j])) || !shareable(op, a[j])) continue;
-        keys.push_back(key_of(nodes_[id].op, std::min(a[i], a[j]), std::max(a[i], a[j])));
+    for (int x : nodes_[id].args)
+      if (!(mul && unit_number(x)) && shareable(op, x)) members.push_back(x);
+    std::sort(members.begin(), members.end());
+    const std::size_t n = members.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && members[i] == members[i - 1]) continue;  // its pairs are the previous row's
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (j > i + 1 && members[j] == members[j - 1]) continue;
+        keys.push_back(key_of(op, members[i], members[j]));
       }
     }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     return keys;
   };
   // Does node `u` hold the pair now?

@@ -155,8 +155,8 @@ int ExprGraph::make(Node n) {
   if (it != interned_.end()) return it->second;
   n.fingerprint = fingerprint_of(n, nodes_);
   int id = static_cast<int>(nodes_.size());
-  nodes_.push_back(n);
-  interned_.emplace(nodes_.back(), id);
+  interned_.emplace(n, id);
+  nodes_.push_back(std::move(n));
   return id;
 }
 
@@ -291,15 +291,23 @@ std::pair<double, std::uint64_t> ExprGraph::split_coefficient(int id) const {
   const Node& n = nodes_[id];
   if (n.op == Op::kNumber) return {n.value, 0x1234567ULL};  // magnitude: the number 1
   if (n.op != Op::kMul) return {1.0, n.fingerprint};
+  // The fingerprint of the product of the other factors, as fingerprint_of would give it,
+  // mixed in place: building that product as a Node (a vector per call) was most of this
+  // function's cost, and make_add calls it for every term.
   double coeff = 1.0;
-  Node rest;
-  rest.op = Op::kMul;
+  std::uint64_t h = mix(mix(0x51ed27, static_cast<std::uint64_t>(Op::kMul)), 0);
+  int factors = 0, only = -1;
   for (int a : n.args) {
-    if (nodes_[a].op == Op::kNumber) coeff *= nodes_[a].value;
-    else rest.args.push_back(a);
+    if (nodes_[a].op == Op::kNumber) {
+      coeff *= nodes_[a].value;
+    } else {
+      h = mix(h, nodes_[a].fingerprint);
+      ++factors;
+      only = a;
+    }
   }
-  if (rest.args.size() == 1) return {coeff, nodes_[rest.args[0]].fingerprint};
-  return {coeff, fingerprint_of(rest, nodes_)};
+  if (factors == 1) return {coeff, nodes_[only].fingerprint};
+  return {coeff, h};
 }
 
 int ExprGraph::make_pow_int(int base, int k) {
@@ -507,8 +515,12 @@ void ExprGraph::canonicalise() {
         if (new_id[child] < 0) stack.push_back(visit(child));  // invalidates `top`
         continue;
       }
-      Node m = nodes_[top.id];
-      m.args = top.order;
+      Node m;
+      m.op = nodes_[top.id].op;
+      m.payload = nodes_[top.id].payload;
+      m.value = nodes_[top.id].value;
+      m.fingerprint = nodes_[top.id].fingerprint;
+      m.args = std::move(top.order);  // top is popped below
       for (int& a : m.args) a = new_id[a];
       new_id[top.id] = static_cast<int>(out.size());
       out.push_back(std::move(m));

@@ -552,6 +552,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   struct Pair {
     int count = 0;
     std::vector<int> users;
+    int risen_in = -1;  // the extraction in which it last joined `risen`
   };
   std::unordered_map<Key, Pair> pairs;
   auto considered = [&](int id) {
@@ -654,6 +655,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   int extracted = 0;
   std::vector<int> users;
   std::vector<Key> risen;  // the pairs whose count rose in this extraction
+  int round = 0;            // which extraction (counting the ones that found a current top)
   while (!heap.empty()) {
     auto [count, key] = heap.top();
     heap.pop();
@@ -664,6 +666,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       continue;
     }
     risen.clear();
+    ++round;
     // The current holders, ascending (stale entries and repeats dropped).
     users.clear();
     for (int u : it->second.users)
@@ -700,7 +703,10 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
           Pair& pr = pairs[k];
           ++pr.count;
           pr.users.push_back(p);
-          risen.push_back(k);
+          if (pr.risen_in != round) {
+            pr.risen_in = round;
+            risen.push_back(k);
+          }
         }
       }
     }
@@ -732,11 +738,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
           Pair& p = pairs[k];
           ++p.count;
           p.users.push_back(u);
-          risen.push_back(k);
+          if (p.risen_in != round) {
+            p.risen_in = round;
+            risen.push_back(k);
+          }
         }
     }
-    std::sort(risen.begin(), risen.end());
-    risen.erase(std::unique(risen.begin(), risen.end()), risen.end());
+    // (A pair erased and made again in this extraction may be listed twice: a repeated
+    // entry in the heap is harmless, as any entry with a count out of date is.)
     for (Key k : risen) {
       auto p = pairs.find(k);
       if (p != pairs.end() && p->second.count >= 2) heap.push({p->second.count, k});

@@ -155,8 +155,8 @@ int ExprGraph::make(Node n) {
   if (it != interned_.end()) return it->second;
   n.fingerprint = fingerprint_of(n, nodes_);
   int id = static_cast<int>(nodes_.size());
-  nodes_.push_back(n);
-  interned_.emplace(nodes_.back(), id);
+  interned_.emplace(n, id);
+  nodes_.push_back(std::move(n));
   return id;
 }
 
@@ -291,15 +291,23 @@ std::pair<double, std::uint64_t> ExprGraph::split_coefficient(int id) const {
   const Node& n = nodes_[id];
   if (n.op == Op::kNumber) return {n.value, 0x1234567ULL};  // magnitude: the number 1
   if (n.op != Op::kMul) return {1.0, n.fingerprint};
+  // The fingerprint of the product of the other factors, as fingerprint_of would give it,
+  // mixed in place: building that product as a Node (a vector per call) was most of this
+  // function's cost, and make_add calls it for every term.
   double coeff = 1.0;
-  Node rest;
-  rest.op = Op::kMul;
+  std::uint64_t h = mix(mix(0x51ed27, static_cast<std::uint64_t>(Op::kMul)), 0);
+  int factors = 0, only = -1;
   for (int a : n.args) {
-    if (nodes_[a].op == Op::kNumber) coeff *= nodes_[a].value;
-    else rest.args.push_back(a);
+    if (nodes_[a].op == Op::kNumber) {
+      coeff *= nodes_[a].value;
+    } else {
+      h = mix(h, nodes_[a].fingerprint);
+      ++factors;
+      only = a;
+    }
   }
-  if (rest.args.size() == 1) return {coeff, nodes_[rest.args[0]].fingerprint};
-  return {coeff, fingerprint_of(rest, nodes_)};
+  if (factors == 1) return {coeff, nodes_[only].fingerprint};
+  return {coeff, h};
 }
 
 int ExprGraph::make_pow_int(int base, int k) {
@@ -507,8 +515,12 @@ void ExprGraph::canonicalise() {
         if (new_id[child] < 0) stack.push_back(visit(child));  // invalidates `top`
         continue;
       }
-      Node m = nodes_[top.id];
-      m.args = top.order;
+      Node m;
+      m.op = nodes_[top.id].op;
+      m.payload = nodes_[top.id].payload;
+      m.value = nodes_[top.id].value;
+      m.fingerprint = nodes_[top.id].fingerprint;
+      m.args = std::move(top.order);  // top is popped below
       for (int& a : m.args) a = new_id[a];
       new_id[top.id] = static_cast<int>(out.size());
       out.push_back(std::move(m));
@@ -540,6 +552,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   struct Pair {
     int count = 0;
     std::vector<int> users;
+    int risen_in = -1;  // the extraction in which it last joined `risen`
   };
   std::unordered_map<Key, Pair> pairs;
   auto considered = [&](int id) {
@@ -580,21 +593,26 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     return (op == Op::kAdd ? shared_in_add : shared_in_mul)[id] != 0;
   };
   std::vector<Key> keys;  // scratch
-  // The distinct pairs of node `id` that may be shared.
+  std::vector<int> members;  // scratch
+  // The distinct pairs of node `id` that may be shared, ascending. The arguments that may
+  // pair are sorted first (a few dozen), so the pairs come out in order with repeats
+  // skipped: sorting the pairs themselves (quadratic in number) was a sixth of the time.
   auto pairs_of = [&](int id) -> const std::vector<Key>& {
     keys.clear();
-    const auto& a = nodes_[id].args;
+    members.clear();
     const Op op = nodes_[id].op;
     const bool mul = op == Op::kMul;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if ((mul && unit_number(a[i])) || !shareable(op, a[i])) continue;
-      for (std::size_t j = i + 1; j < a.size(); ++j) {
-        if ((mul && unit_number(a[j])) || !shareable(op, a[j])) continue;
-        keys.push_back(key_of(nodes_[id].op, std::min(a[i], a[j]), std::max(a[i], a[j])));
+    for (int x : nodes_[id].args)
+      if (!(mul && unit_number(x)) && shareable(op, x)) members.push_back(x);
+    std::sort(members.begin(), members.end());
+    const std::size_t n = members.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && members[i] == members[i - 1]) continue;  // its pairs are the previous row's
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (j > i + 1 && members[j] == members[j - 1]) continue;
+        keys.push_back(key_of(op, members[i], members[j]));
       }
     }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     return keys;
   };
   // Does node `u` hold the pair now?
@@ -608,7 +626,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     return na >= 1 && std::find(args.begin(), args.end(), b) != args.end();
   };
 
-  // Max-heap on (count, then smallest key first).
+  // Max-heap on (count, then smallest key first), lazy: an entry whose count is out of date
+  // is re-queued with the current count when it reaches the top. Invariant: every pair with
+  // count >= 2 has an entry with at least its count, so a current top is the pair with the
+  // highest count (then smallest key) of all. A count that rises is queued once per
+  // extraction, with its final value (`risen`), not once per step: pushing at every step
+  // filled the heap with entries that were out of date when popped (374,046 pops for 1,081
+  // extractions in wheel_torus_mf's largest kernel) and was the largest single cost of
+  // the whole regeneration.
   using Entry = std::pair<int, Key>;
   auto cmp = [](const Entry& x, const Entry& y) {
     if (x.first != y.first) return x.first < y.first;
@@ -629,6 +654,8 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
 
   int extracted = 0;
   std::vector<int> users;
+  std::vector<Key> risen;  // the pairs whose count rose in this extraction
+  int round = 0;            // which extraction (counting the ones that found a current top)
   while (!heap.empty()) {
     auto [count, key] = heap.top();
     heap.pop();
@@ -638,6 +665,8 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       if (it->second.count >= 2) heap.push({it->second.count, key});
       continue;
     }
+    risen.clear();
+    ++round;
     // The current holders, ascending (stale entries and repeats dropped).
     users.clear();
     for (int u : it->second.users)
@@ -670,10 +699,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
         std::sort(others.begin(), others.end());
         others.erase(std::unique(others.begin(), others.end()), others.end());
         for (int x : others) {
-          Pair& pr = pairs[key_of(list_op, std::min(x, pair_node), std::max(x, pair_node))];
+          const Key k = key_of(list_op, std::min(x, pair_node), std::max(x, pair_node));
+          Pair& pr = pairs[k];
           ++pr.count;
           pr.users.push_back(p);
-          if (pr.count >= 2) heap.push({pr.count, key_of(list_op, std::min(x, pair_node), std::max(x, pair_node))});
+          if (pr.risen_in != round) {
+            pr.risen_in = round;
+            risen.push_back(k);
+          }
         }
       }
     }
@@ -705,8 +738,17 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
           Pair& p = pairs[k];
           ++p.count;
           p.users.push_back(u);
-          if (p.count >= 2) heap.push({p.count, k});
+          if (p.risen_in != round) {
+            p.risen_in = round;
+            risen.push_back(k);
+          }
         }
+    }
+    // (A pair erased and made again in this extraction may be listed twice: a repeated
+    // entry in the heap is harmless, as any entry with a count out of date is.)
+    for (Key k : risen) {
+      auto p = pairs.find(k);
+      if (p != pairs.end() && p->second.count >= 2) heap.push({p->second.count, k});
     }
   }
   return extracted;

@@ -158,7 +158,7 @@ bad_input(eig-machine-trail "parameter 'tpR' = 0.2 \\(from .*machine_trail.txt:1
 bad_input(eig-motorcycle-drag "parameter 'CdA' = -1 \\(from --param CdA=-1\\) is out of range" eig --model motorcycle -p CdA=-1 --no-plot)
 bad_input(moto-sim-lane-on-pulse "--lane-width, --lane-time and --preview apply to the lane-change presets only" simulate motorcycle --preset steer-20 --lane-width 2 --no-plot)
 bad_input(moto-sim-pulse-on-lane "--pulse applies to the steer-\\* presets only" simulate motorcycle --preset lane-change-20 --pulse T_steer:1:0.5:0.1 --no-plot)
-bad_input(moto-sim-lane-end "the lane change ends at 3.5 s, at or after the end time 3 s" simulate motorcycle --preset lane-change-20 --t-end 3 --no-plot)
+bad_input(moto-sim-lane-end "the lane change ends at 5.5 s, at or after the end time 3 s" simulate motorcycle --preset lane-change-20 --t-end 3 --no-plot)
 bad_input(moto-sim-lean "--lean: 80 is out of range" simulate motorcycle --preset brake-in-turn --lean 80 --no-plot)
 bad_input(moto-sim-pulse-input "T_rear" simulate motorcycle --preset steer-20 --pulse T_rear:1:0.5:0.1 --no-plot)
 bad_input(moto-sim-crown "parameter rhoF = 0.4 m \\(from .*machine_crown.txt:2\\) must lie in \\[0, rF\\)" simulate motorcycle --machine ${WORK}/machine_crown.txt --no-plot)

@@ -208,6 +208,10 @@ class CvodeIntegrator {
     breakpoints.erase(std::remove_if(breakpoints.begin(), breakpoints.end(),
                                      [&](double b) { return !(b > t0 && b < t_end); }),
                       breakpoints.end());
+    // A breakpoint given twice (or twice within rounding) is one: CVODE refuses a stop time it stands at.
+    breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end(),
+                                  [](double a, double b) { return b - a <= 1e-12 * std::max(1.0, std::fabs(b)); }),
+                      breakpoints.end());
     std::size_t next_break = 0;
     SolverStats before;  // statistics of the segments before the last restart
     auto finish = [&](StopKind kind, std::string message) {

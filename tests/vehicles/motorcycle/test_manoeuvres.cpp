@@ -130,10 +130,30 @@ TEST(MotorcycleManoeuvres, LaneChangeRiderReachesTheNewLane) {
                 knife_edge_lean * 180 / M_PI, peak_torque);
     EXPECT_NEAR(r.state(last, iy), sc.lane.width, 0.01);
     EXPECT_LT(std::fabs(r.output(last, iroll)), 0.01);
-    EXPECT_LT(worst, 0.25 * sc.lane.width);
-    EXPECT_GT(peak_roll, knife_edge_lean);  // it must lean at least as the path demands
+    EXPECT_LT(worst, 0.05);  // the optimal preview follows the path to centimetres
+    EXPECT_LT(peak_roll, 1.5 * knife_edge_lean);
+    EXPECT_GT(peak_roll, 0.5 * knife_edge_lean);
     EXPECT_LT(peak_torque, sc.rider.torque_limit);
   }
+}
+
+// Without preview (feedback on the path error only) the rider still reaches the lane, a given
+// breakpoint twice (the previewed reference's start equals the lane change's) included, but
+// overshoots it: the counter-steer cannot start before the path does.
+TEST(MotorcycleManoeuvres, LaneChangeWithoutPreviewLagsAndOvershoots) {
+  MotoSim sim(motorcycle_test_params(), tight());
+  MotorcycleScenario sc = preset("lane-change-20");
+  sc.rider.preview = 0.0;
+  const MotorcycleRun<Moto> run = run_motorcycle_scenario(sim, sc);
+  const SimulationResult& r = run.result;
+  ASSERT_EQ(r.stop, StopKind::kEndTime) << r.message;
+  const int iy = ModelInfo<Moto>::state("y");
+  double overshoot = 0;
+  for (std::size_t k = 0; k < r.samples(); ++k) overshoot = std::max(overshoot, r.state(k, iy) - sc.lane.width);
+  std::printf("lane change at 20 m/s without preview: overshoot %.3f m, in the lane to %.2e m at the end\n", overshoot,
+              r.state(r.samples() - 1, iy) - sc.lane.width);
+  EXPECT_GT(overshoot, 0.2);
+  EXPECT_NEAR(r.state(r.samples() - 1, iy), sc.lane.width, 0.01);
 }
 
 // The road and the machine are mirror symmetric: a lane change to the right is the mirror

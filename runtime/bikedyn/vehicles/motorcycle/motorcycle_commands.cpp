@@ -243,8 +243,9 @@ void add_motorcycle_commands(CommandContext& ctx) {
              "lane-change presets: lateral offset, positive to the left (replaces the preset's 3.5 m)");
   add_number(c, "--lane-time", o->lane_duration, {0.2, 60.0, "s"},
              "lane-change presets: duration of the lane change (replaces the preset's 2.5 s)");
-  add_number(c, "--preview", o->preview, {0.0, 2.0, "s"},
-             "lane-change presets: how far ahead the rider steers for the path (replaces the preset's 0.4 s)");
+  add_number(c, "--preview", o->preview, {0.0, 3.0, "s"},
+             "lane-change presets: the rider's optimal-preview horizon, how far ahead it looks at the path (0: "
+             "feedback on the path error only; replaces the preset's 2 s)");
   add_number(c, "--lean", o->lean_deg, {-60.0, 60.0, "deg"},
              "brake-in-turn: lean of the steady turn, positive right (replaces the preset's 20 deg)");
   add_number(c, "--deceleration", o->deceleration, {0.01, 12.0, "m/s^2"},

@@ -66,7 +66,7 @@ struct RiderWeights {
   double steer_torque = 20.0; // [N m]
   double torque_limit = 150.0;// [N m]: the rider's strength; the command saturates there
   double design_step = 0.005; // [s]
-  double preview = 0.0;       // [s]: the rider steers for the path this far ahead
+  double preview = 2.0;       // [s]: the optimal preview's horizon (0: feedback on the path error only)
 };
 
 // Brakes applied in a steady turn.
@@ -110,12 +110,12 @@ inline std::vector<MotorcycleScenario> motorcycle_presets() {
     MotorcycleScenario p;
     p.name = fmt::format("lane-change-{:.0f}", s);
     p.description = fmt::format("lane change, 3.5 m to the left over {:.0f} m ({:.1f} s), at {:.0f} m/s, rider steering "
-                                "by torque (LQ state feedback)",
+                                "by torque (LQ optimal preview, 2 s ahead), from 3 s",
                                 2.5 * s, 2.5, s);
     p.kind = ScenarioKind::kLaneChange;
     p.speed = s;
-    p.lane = {3.5, 1.0, 2.5};
-    p.t_end = 7.0;
+    p.lane = {3.5, 3.0, 2.5};  // starting after the 2 s the rider looks ahead, from straight running
+    p.t_end = 9.0;
     v.push_back(p);
   }
   {
@@ -145,6 +145,20 @@ struct PathRider {
   std::array<double, 4> q0conj{};  // the conjugate of x0's quaternion
   Eigen::Matrix<double, Model::kNq + Model::kNu + Model::kNz, 1> x0;
   double speed = 0, limit = 0, preview = 0;
+  // Optimal preview (discrete LQ tracking): u_k = -K x_k + sum_j G_j r_{k+1+j}, with
+  // G_j = (R h + Bd'P Bd)^-1 Bd' (Acl')^j Q h, Acl = Ad - Bd K, summed over the horizon and the
+  // reference held at its last previewed value beyond it (a closed-form tail). Only the weighted
+  // coordinates (y, heading, roll) carry a reference into the sum.
+  int preview_steps = 0;
+  double preview_step = 0;
+  std::vector<std::array<double, 3>> preview_gain;  // G_j at (y, heading, roll), j = 0..N (N: the tail)
+  // The reference at (y, heading, roll) on the grid k h, k = 0..K, constant beyond K (the path
+  // ends there): the preview sum interpolates it linearly (error O(h^2 r''), 1e-5 m here) instead
+  // of evaluating the path's functions N times a call.
+  std::vector<std::array<double, 3>> reference_grid;
+  const std::array<double, 3>& grid_reference(long k) const {
+    return reference_grid[static_cast<std::size_t>(std::clamp<long>(k, 0, static_cast<long>(reference_grid.size()) - 1))];
+  }
   bool feedforward = true;   // the path's lean and yaw rate as references (else only its offset and direction)
   LaneChange lane;
   LqrGain design;
@@ -165,11 +179,11 @@ struct PathRider {
                          q[0] * c0 + q[1] * b0 - q[2] * a0 + q[3] * w0};
     return 2.0 * (w < 0 ? -v[a] : v[a]);
   }
-  // The path `preview` seconds ahead: its offset and direction, the yaw rate that follows its
-  // curvature and the lean that balances its lateral acceleration (on a knife edge; the
-  // feedback corrects the rest). rot_x is positive leaning right, the offset positive left.
+  // The path at time t: its offset and direction, the yaw rate that follows its curvature and
+  // the lean that balances its lateral acceleration (on a knife edge; the feedback corrects the
+  // rest). rot_x is positive leaning right, the offset positive left.
   double reference(int k, double t) const {
-    const double s = t + preview;
+    const double s = t;
     if (k == i_y) return lane.offset(s);
     if (k == i_heading) return std::atan2(lane.slope_rate(s), speed);
     if (k == i_roll && feedforward) return -std::atan(lane.lateral_acceleration(s) / kGravity);
@@ -179,7 +193,19 @@ struct PathRider {
   // The steer torque at (t, x), before saturation.
   double command(double t, const double* x) const {
     double T = 0;
-    for (int k = 0; k < n; ++k) T -= gain[k] * (coordinate(k, x) - reference(k, t));
+    if (preview_steps == 0) {
+      for (int k = 0; k < n; ++k) T -= gain[k] * (coordinate(k, x) - reference(k, t));
+      return T;
+    }
+    for (int k = 0; k < n; ++k) T -= gain[k] * coordinate(k, x);
+    const double s = t / preview_step, m = std::floor(s), tau = s - m;
+    const long k0 = static_cast<long>(m);
+    for (int j = 0; j <= preview_steps; ++j) {
+      const auto& g = preview_gain[static_cast<std::size_t>(j)];
+      const auto& a = grid_reference(k0 + j + 1);
+      const auto& b = grid_reference(k0 + j + 2);
+      for (int c = 0; c < 3; ++c) T += g[c] * ((1.0 - tau) * a[c] + tau * b[c]);
+    }
     return T;
   }
   double saturate(double T) const { return std::clamp(T, -limit, limit); }
@@ -233,6 +259,34 @@ PathRider<Model> design_path_rider(OdeSystem<Model>& sys, const SteadyState& sta
   R(0, 0) = 1.0 / (w.steer_torque * w.steer_torque);
   r.design = lqr_gain(A, B, Q, R, w.design_step);
   r.closed_loop = (A - B * r.design.K).eigenvalues();
+  if (w.preview > 0) {
+    Eigen::MatrixXd Ad, Bd;
+    zoh_discretise(A, B, w.design_step, Ad, Bd);
+    const double h = w.design_step;
+    const Eigen::MatrixXd Acl = Ad - Bd * r.design.K;
+    const Eigen::MatrixXd S = R * h + Bd.transpose() * r.design.P * Bd;
+    const Eigen::MatrixXd Kv = S.llt().solve(Bd.transpose());  // 1 x n
+    r.preview_steps = static_cast<int>(std::lround(w.preview / h));
+    r.preview_step = h;
+    Eigen::RowVectorXd row = Kv;  // Kv (Acl')^j
+    auto weighted = [&](const Eigen::RowVectorXd& g) {
+      return std::array<double, 3>{g[r.i_y] * Q(r.i_y, r.i_y) * h, g[r.i_heading] * Q(r.i_heading, r.i_heading) * h,
+                                   g[r.i_roll] * Q(r.i_roll, r.i_roll) * h};
+    };
+    for (int j = 0; j < r.preview_steps; ++j) {
+      r.preview_gain.push_back(weighted(row));
+      row = row * Acl.transpose();
+    }
+    // The tail: the reference held beyond the horizon, sum_{j >= N} (Acl')^j = (Acl')^N (I - Acl')^-1.
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r.n, r.n);
+    const Eigen::RowVectorXd tail = (I - Acl).partialPivLu().solve(row.transpose()).transpose();
+    r.preview_gain.push_back(weighted(tail));
+    r.lane = lane;
+    r.speed = speed;
+    const long K = static_cast<long>(std::ceil((lane.start + lane.duration) / h)) + 1;
+    for (long k = 0; k <= K; ++k)
+      r.reference_grid.push_back({r.reference(r.i_y, k * h), r.reference(r.i_heading, k * h), r.reference(r.i_roll, k * h)});
+  }
   const auto full = ModelInfo<Model>::state_names();
   for (int a = 0; a < r.n; ++a) {
     r.gain[a] = r.design.K(0, a);
@@ -333,7 +387,7 @@ MotorcycleRun<Model> run_motorcycle_scenario(Simulator<Model>& sim, const Motorc
     edges.insert(edges.end(), {sc.brake.start, sc.brake.start + sc.brake.ramp});
   }
   if (sc.kind == ScenarioKind::kLaneChange)  // where the previewed reference starts and ends
-    edges.insert(edges.end(), {sc.lane.start - sc.rider.preview, sc.lane.start + sc.lane.duration - sc.rider.preview});
+    edges.insert(edges.end(), {sc.lane.start - sc.rider.preview, sc.lane.start, sc.lane.start + sc.lane.duration});
   const PathRider<Model>* rider = out.rider ? &*out.rider : nullptr;
   // The input law below points into `out`: it and the stops are cleared on every way out,
   // a throw included, so that no later run of sim reads them.

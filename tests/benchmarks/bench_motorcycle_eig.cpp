@@ -40,17 +40,22 @@ std::vector<double> speeds() {
 //     --benchmark_filter=Jacobian --benchmark_min_time=0
 //   valgrind --tool=callgrind --toggle-collect='*motorcycle_eigen_sweep*' bench_motorcycle_eig
 //     --benchmark_filter='Sweep1001$' --benchmark_min_time=0     (one sweep)
-__attribute__((noinline)) int rhs_once(MotoSys& sys, const double* x, double* xd) { return sys.rhs(0.0, x, xd); }
-
-void BM_MotorcycleRhs(benchmark::State& st) {
-  MotoSys sys(round_tyres());
-  const SteadyState s = upright_steady_state(sys, 30.0);
-  // A lateral disturbance so that no term of the lateral motion is trivially zero.
-  Eigen::VectorXd x = s.x;
+// Upright straight running at 30 m/s with a lateral disturbance, so that no term of the lateral
+// motion is trivially zero.
+Eigen::VectorXd disturbed_upright(MotoSys& sys) {
+  Eigen::VectorXd x = upright_steady_state(sys, 30.0).x;
   x[Moto::X::qx] = 0.01;
   x.segment<4>(Moto::X::qw).normalize();
   x[Moto::X::delta] = 0.01;
   x[Moto::X::delta_rate] = 0.1;
+  return x;
+}
+
+__attribute__((noinline)) int rhs_once(MotoSys& sys, const double* x, double* xd) { return sys.rhs(0.0, x, xd); }
+
+void BM_MotorcycleRhs(benchmark::State& st) {
+  MotoSys sys(round_tyres());
+  const Eigen::VectorXd x = disturbed_upright(sys);
   MotoSys::State xd;
   if (rhs_once(sys, x.data(), xd.data()) != 0) st.SkipWithError(sys.last_error());
   for (auto _ : st) {
@@ -67,12 +72,7 @@ __attribute__((noinline)) int jacobian_once(MotoSys& sys, const double* x, doubl
 // at the state of BM_MotorcycleRhs.
 void BM_MotorcycleJacobian(benchmark::State& st) {
   MotoSys sys(round_tyres());
-  const SteadyState s = upright_steady_state(sys, 30.0);
-  Eigen::VectorXd x = s.x;
-  x[Moto::X::qx] = 0.01;
-  x.segment<4>(Moto::X::qw).normalize();
-  x[Moto::X::delta] = 0.01;
-  x[Moto::X::delta_rate] = 0.1;
+  const Eigen::VectorXd x = disturbed_upright(sys);
   MotoSys::Jacobian J;
   if (jacobian_once(sys, x.data(), J.data()) != 0) st.SkipWithError(sys.last_error());
   for (auto _ : st) {

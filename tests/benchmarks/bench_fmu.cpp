@@ -18,14 +18,7 @@
 #include "bikedyn/vehicles/bicycle/bicycle.hpp"
 #include "bicycle_relax.hpp"
 
-#if __has_include(<valgrind/callgrind.h>)
-#include <valgrind/callgrind.h>
-#define BIKEDYN_HAVE_CALLGRIND 1
-#else
-#define BIKEDYN_HAVE_CALLGRIND 0
-#define CALLGRIND_ZERO_STATS
-#define CALLGRIND_DUMP_STATS_AT(name)
-#endif
+#include "step_timing.hpp"
 
 #include <dlfcn.h>
 #include <sys/stat.h>
@@ -46,13 +39,8 @@ using Bike = models::BicycleRelax;
 
 namespace {
 
-struct Percentiles {
-  double median, p999, max;
-};
-Percentiles percentiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v[v.size() * 999 / 1000], v.back()};
-}
+using bench::Percentiles;
+using bench::percentiles;
 
 template <class F>
 F* resolve(void* lib, const char* name) {
@@ -79,19 +67,10 @@ long file_size(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool callgrind = false;
-  int steps = 0;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--callgrind") == 0)
-      callgrind = true;
-    else
-      steps = std::atoi(argv[i]);
-  }
-  if (steps <= 0) steps = callgrind ? 10000 : 100000;
-  if (callgrind && !BIKEDYN_HAVE_CALLGRIND) {
-    std::printf("built without <valgrind/callgrind.h>: --callgrind is not available\n");
-    return 1;
-  }
+  const bench::StepArgs args = bench::step_args(argc, argv);
+  if (!args.ok) return 1;
+  const bool callgrind = args.callgrind;
+  const int steps = args.steps;
   const std::string fmus = BIKEDYN_FMU_DIR;
   void* lib2 = dlopen((fmus + "/stage/fmi2/bicycle_relax/binaries/" BIKEDYN_FMI2_PLATFORM "/bicycle_relax.so").c_str(),
                       RTLD_NOW | RTLD_LOCAL);

@@ -16,16 +16,7 @@
 #include "bicycle_relax.hpp"
 #include "bicycle_relax_stepper.h"
 
-// Valgrind's client requests (no-ops outside valgrind); without the header the program
-// still builds and times.
-#if __has_include(<valgrind/callgrind.h>)
-#include <valgrind/callgrind.h>
-#define BIKEDYN_HAVE_CALLGRIND 1
-#else
-#define BIKEDYN_HAVE_CALLGRIND 0
-#define CALLGRIND_ZERO_STATS
-#define CALLGRIND_DUMP_STATS_AT(name)
-#endif
+#include "step_timing.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -40,30 +31,16 @@ using Bike = models::BicycleRelax;
 
 namespace {
 
-struct Percentiles {
-  double median, p999, max;
-};
-Percentiles percentiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v[v.size() * 999 / 1000], v.back()};
-}
+using bench::Percentiles;
+using bench::percentiles;
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool callgrind = false;
-  int steps = 0;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--callgrind") == 0)
-      callgrind = true;
-    else
-      steps = std::atoi(argv[i]);
-  }
-  if (steps <= 0) steps = callgrind ? 10000 : 100000;
-  if (callgrind && !BIKEDYN_HAVE_CALLGRIND) {
-    std::printf("built without <valgrind/callgrind.h>: --callgrind is not available\n");
-    return 1;
-  }
+  const bench::StepArgs args = bench::step_args(argc, argv);
+  if (!args.ok) return 1;
+  const bool callgrind = args.callgrind;
+  const int steps = args.steps;
 
   const auto p = bicycle_model_parameters<Bike>(BicycleParameters::benchmark(), default_tyres());
   OdeSystem<Bike> setup(p);

@@ -9,6 +9,7 @@
 #include "bikedyn/core/model_info.hpp"
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <cmath>
@@ -144,6 +145,19 @@ LinearModel linearize(System& sys, double t, const typename System::State& x,
   }
   lm.inputs = table_names(Model::inputs_names());
   return lm;
+}
+
+// Zero-order-hold discretisation of x' = A x + B w over a step h (w constant across it):
+// expm(h [[A, B], [0, 0]]) = [[Ad, Bd], [0, I]], x(t + h) = Ad x(t) + Bd w.
+inline void zoh_discretise(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h, Eigen::MatrixXd& Ad,
+                           Eigen::MatrixXd& Bd) {
+  const Eigen::Index n = A.rows(), m = B.cols();
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
+  aug.topLeftCorner(n, n) = A * h;
+  aug.topRightCorner(n, m) = B * h;
+  const Eigen::MatrixXd E = aug.exp();
+  Ad = E.topLeftCorner(n, n);
+  Bd = E.topRightCorner(n, m);
 }
 
 }  // namespace bikedyn

@@ -15,8 +15,9 @@
 // that does not stabilise the sampled loop is refused.
 #pragma once
 
+#include "bikedyn/analysis/linearize.hpp"  // zoh_discretise
+
 #include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <complex>
@@ -33,18 +34,6 @@ struct LqrGain {
   double spectral_radius = 0;   // of Ad - Bd K (below 1: the sampled loop is stable)
   int iterations = 0;
 };
-
-// Zero-order-hold discretisation: expm(h [[A, B], [0, 0]]) = [[Ad, Bd], [0, I]].
-inline void zoh_discretise(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h, Eigen::MatrixXd& Ad,
-                           Eigen::MatrixXd& Bd) {
-  const Eigen::Index n = A.rows(), m = B.cols();
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = A * h;
-  aug.topRightCorner(n, m) = B * h;
-  const Eigen::MatrixXd E = aug.exp();
-  Ad = E.topLeftCorner(n, n);
-  Bd = E.topRightCorner(n, m);
-}
 
 inline LqrGain lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                         const Eigen::MatrixXd& R, double h, int max_iterations = 60) {

@@ -73,15 +73,8 @@ TEST(MotorcycleManoeuvres, SmallSteerPulseFollowsTheLinearisedModel) {
     sc.t_end = 2.5;
     const MotorcycleRun<Moto> run = run_motorcycle_scenario(sim, sc);
     ASSERT_EQ(run.result.stop, StopKind::kEndTime) << run.result.message;
-    OdeSystem<Moto>& sys = sim.system();
-    const double T_drive = run.start_inputs[ModelInfo<Moto>::input("T_drive")];
-    EXPECT_GT(T_drive, 0.0);  // the test machine has drag
-    const int iD = ModelInfo<Moto>::input("T_drive");
-    sys.set_inputs([T_drive, iD](double, const double*, double* in) { in[iD] = T_drive; });
-    SteadyState st;
-    st.x = run.start;
-    const LinearModel lm = linearize_upright(sys, st);
-    sys.set_inputs(nullptr);
+    EXPECT_GT(run.start_inputs[ModelInfo<Moto>::input("T_drive")], 0.0);  // the test machine has drag
+    const LinearModel lm = linearize_run_start(sim.system(), run);
     const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, run.result.t);
     const int iroll = ModelInfo<Moto>::output("roll");
     double peak = 0, diff = 0;

@@ -3,11 +3,11 @@
 // the linearised model to the same pulses for comparison.
 #pragma once
 
+#include "bikedyn/analysis/linearize.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle.hpp"
 #include "bikedyn/integrate/simulator.hpp"
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <string>
@@ -73,16 +73,14 @@ ScenarioRun<Model> run_scenario(Simulator<Model>& sim, const BicycleScenario& sc
   return out;
 }
 
-// Response of x' = A x + B w to piecewise-constant pulses, exact between samples:
-// [x; w](t + h) = expm(h [[A, B], [0, 0]]) [x; w](t).
+// Response of x' = A x + B w to piecewise-constant pulses, exact between samples (the
+// zero-order-hold step of linearize.hpp between pulse edges).
 inline Eigen::MatrixXd linear_pulse_response(const LinearModel& lm, const std::vector<InputPulse>& pulses,
                                              const std::vector<double>& t) {
   const int n = static_cast<int>(lm.A.rows()), m = static_cast<int>(lm.B.cols());
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(t.size(), n);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = lm.A;
-  aug.topRightCorner(n, m) = lm.B;
+  Eigen::MatrixXd Ad, Bd;
   auto inputs_at = [&](double tt) {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(m);
     for (const auto& p : pulses)
@@ -99,9 +97,9 @@ inline Eigen::MatrixXd linear_pulse_response(const LinearModel& lm, const std::v
     std::sort(edges.begin(), edges.end());
     for (std::size_t s = 1; s < edges.size(); ++s) {
       const double h = edges[s] - edges[s - 1];
-      const Eigen::MatrixXd E = (aug * h).exp();
+      zoh_discretise(lm.A, lm.B, h, Ad, Bd);
       const Eigen::VectorXd w = inputs_at(0.5 * (edges[s] + edges[s - 1]));
-      x = E.topLeftCorner(n, n) * x + E.topRightCorner(n, m) * w;
+      x = Ad * x + Bd * w;
     }
     X.row(k) = x.transpose();
   }

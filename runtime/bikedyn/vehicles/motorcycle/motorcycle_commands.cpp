@@ -36,10 +36,17 @@ std::vector<double> degrees(std::vector<double> v) {
   return v;
 }
 
-double peak(const std::vector<double>& v) {
+// The largest |value| of a series (non-finite values left out).
+double largest(const std::vector<double>& v) {
   double m = 0;
   for (double x : v)
     if (std::isfinite(x)) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+// A symmetric plot range a quarter beyond the series' largest value.
+double plot_range(const std::vector<double>& v) {
+  const double m = largest(v);
   return m > 0 ? 1.25 * m : 1.0;
 }
 
@@ -120,8 +127,8 @@ int run_simulate_motorcycle(const MotorcycleSimulateOptions& o) {
   {
     const std::vector<double> roll = output_column(r, "roll");
     const std::vector<double>& Tst = run.inputs[ModelInfo<Moto>::input("T_steer")];
-    std::cout << fmt::format("  peak roll {:.2f} deg, peak steer torque {:.2f} N m", peak(roll) / 1.25 * 180 / M_PI,
-                             peak(Tst) / 1.25);
+    std::cout << fmt::format("  peak roll {:.2f} deg, peak steer torque {:.2f} N m", largest(roll) * 180 / M_PI,
+                             largest(Tst));
     if (!run.path.empty()) {
       const int iy = ModelInfo<Moto>::state("y");
       double worst = 0;
@@ -162,14 +169,7 @@ int run_simulate_motorcycle(const MotorcycleSimulateOptions& o) {
   // The linearised model's response to a pulse, for comparison.
   std::vector<double> lin_roll;
   if (sc.kind == ScenarioKind::kPulse) {
-    OdeSystem<Moto>& sys = sim.system();
-    SteadyState st;
-    st.x = run.start;
-    const double T_drive = run.start_inputs[ModelInfo<Moto>::input("T_drive")];
-    const int iD = ModelInfo<Moto>::input("T_drive");
-    sys.set_inputs([T_drive, iD](double, const double*, double* in) { in[iD] = T_drive; });
-    const LinearModel lm = linearize_upright(sys, st);
-    sys.set_inputs(nullptr);
+    const LinearModel lm = linearize_run_start(sim.system(), run);
     const Eigen::MatrixXd X = linear_pulse_response(lm, sc.pulses, r.t);
     lin_roll.resize(r.samples());
     for (std::size_t k = 0; k < r.samples(); ++k) lin_roll[k] = X(k, lm.index("rot_x"));
@@ -193,7 +193,7 @@ int run_simulate_motorcycle(const MotorcycleSimulateOptions& o) {
     spec.ylabel = "roll and steer angle [deg] (positive right)";
     spec.y2label = "steer torque [N m]";
     spec.zero_line = true;
-    const double a1 = std::max(peak(roll), peak(steer)), a2 = peak(Tst);
+    const double a1 = std::max(plot_range(roll), plot_range(steer)), a2 = plot_range(Tst);
     spec.extra = fmt::format("set yrange [{}:{}]\nset y2range [{}:{}]", -a1, a1, -a2, a2);
     spec.series.push_back({"roll", r.t, roll, "lines", 1, "#1f77b4", 2.0});
     if (!lin_roll.empty()) {

@@ -131,8 +131,9 @@ inline std::vector<MotorcycleScenario> motorcycle_presets() {
   return v;
 }
 
-// The rider of a lane change: T_steer = T0 - K (xi(x) - xi_ref(t)), saturated, where xi are
-// the lateral coordinates of the linearisation about upright straight running x0.
+// The rider of a lane change: T_steer = T0 - K xi(x) + (optimal preview of the path), saturated,
+// or without preview T0 - K (xi(x) - xi_ref(t)), where xi are the lateral coordinates of the
+// linearisation about upright straight running x0.
 template <class Model>
 struct PathRider {
   static constexpr int kMax = 16;  // lateral coordinates (the tyred bicycle has 10)
@@ -144,7 +145,7 @@ struct PathRider {
   static constexpr double kGravity = 9.81;
   std::array<double, 4> q0conj{};  // the conjugate of x0's quaternion
   Eigen::Matrix<double, Model::kNq + Model::kNu + Model::kNz, 1> x0;
-  double speed = 0, limit = 0, preview = 0;
+  double speed = 0, limit = 0;
   // Optimal preview (discrete LQ tracking): u_k = -K x_k + sum_j G_j r_{k+1+j}, with
   // G_j = (R h + Bd'P Bd)^-1 Bd' (Acl')^j Q h, Acl = Ad - Bd K, summed over the horizon and the
   // reference held at its last previewed value beyond it (a closed-form tail). Only the weighted
@@ -152,14 +153,15 @@ struct PathRider {
   int preview_steps = 0;
   double preview_step = 0;
   std::vector<std::array<double, 3>> preview_gain;  // G_j at (y, heading, roll), j = 0..N (N: the tail)
+  std::vector<std::array<double, 3>> preview_suffix;  // sum_{i >= j} G_i, j = 0..N+1
   // The reference at (y, heading, roll) on the grid k h, k = 0..K, constant beyond K (the path
   // ends there): the preview sum interpolates it linearly (error O(h^2 r''), 1e-5 m here) instead
   // of evaluating the path's functions N times a call.
   std::vector<std::array<double, 3>> reference_grid;
+  long grid_first = 0;  // the first grid point whose reference is not zero (before it: straight running)
   const std::array<double, 3>& grid_reference(long k) const {
     return reference_grid[static_cast<std::size_t>(std::clamp<long>(k, 0, static_cast<long>(reference_grid.size()) - 1))];
   }
-  bool feedforward = true;   // the path's lean and yaw rate as references (else only its offset and direction)
   LaneChange lane;
   LqrGain design;
   std::vector<std::string> names;
@@ -183,11 +185,10 @@ struct PathRider {
   // the lean that balances its lateral acceleration (on a knife edge; the feedback corrects the
   // rest). rot_x is positive leaning right, the offset positive left.
   double reference(int k, double t) const {
-    const double s = t;
-    if (k == i_y) return lane.offset(s);
-    if (k == i_heading) return std::atan2(lane.slope_rate(s), speed);
-    if (k == i_roll && feedforward) return -std::atan(lane.lateral_acceleration(s) / kGravity);
-    if (k == i_yaw_rate && feedforward) return lane.lateral_acceleration(s) / speed;
+    if (k == i_y) return lane.offset(t);
+    if (k == i_heading) return std::atan2(lane.slope_rate(t), speed);
+    if (k == i_roll) return -std::atan(lane.lateral_acceleration(t) / kGravity);
+    if (k == i_yaw_rate) return lane.lateral_acceleration(t) / speed;
     return 0.0;
   }
   // The steer torque at (t, x), before saturation.
@@ -199,13 +200,21 @@ struct PathRider {
     }
     for (int k = 0; k < n; ++k) T -= gain[k] * coordinate(k, x);
     const double s = t / preview_step, m = std::floor(s), tau = s - m;
-    const long k0 = static_cast<long>(m);
-    for (int j = 0; j <= preview_steps; ++j) {
+    const long k0 = static_cast<long>(m), last = static_cast<long>(reference_grid.size()) - 1;
+    // Terms whose two grid points lie before the path starts are zero; from the first whose
+    // points both lie at its end on, the reference is constant: one suffix sum.
+    const long n_terms = static_cast<long>(preview_steps) + 1;
+    const long j_zero = std::clamp(grid_first - k0 - 2, 0L, n_terms);
+    const long j_const = std::clamp(last - k0 - 1, j_zero, n_terms);
+    for (long j = j_zero; j < j_const; ++j) {
       const auto& g = preview_gain[static_cast<std::size_t>(j)];
       const auto& a = grid_reference(k0 + j + 1);
       const auto& b = grid_reference(k0 + j + 2);
       for (int c = 0; c < 3; ++c) T += g[c] * ((1.0 - tau) * a[c] + tau * b[c]);
     }
+    const auto& g = preview_suffix[static_cast<std::size_t>(j_const)];
+    const auto& end = reference_grid.back();
+    for (int c = 0; c < 3; ++c) T += g[c] * end[c];
     return T;
   }
   double saturate(double T) const { return std::clamp(T, -limit, limit); }
@@ -230,6 +239,8 @@ PathRider<Model> design_path_rider(OdeSystem<Model>& sys, const SteadyState& sta
     }
   }
   PathRider<Model> r;
+  r.lane = lane;
+  r.speed = speed;
   r.n = static_cast<int>(rows.size());
   if (r.n > PathRider<Model>::kMax) throw std::logic_error("design_path_rider: too many lateral coordinates");
   const int in = ModelInfo<Model>::input("T_steer");
@@ -281,13 +292,17 @@ PathRider<Model> design_path_rider(OdeSystem<Model>& sys, const SteadyState& sta
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r.n, r.n);
     const Eigen::RowVectorXd tail = (I - Acl).partialPivLu().solve(row.transpose()).transpose();
     r.preview_gain.push_back(weighted(tail));
-    r.lane = lane;
-    r.speed = speed;
+    r.preview_suffix.assign(r.preview_gain.size() + 1, {0.0, 0.0, 0.0});
+    for (std::size_t j = r.preview_gain.size(); j-- > 0;)
+      for (int c = 0; c < 3; ++c) r.preview_suffix[j][c] = r.preview_suffix[j + 1][c] + r.preview_gain[j][c];
     const long K = static_cast<long>(std::ceil((lane.start + lane.duration) / h)) + 1;
-    for (long k = 0; k <= K; ++k)
+    r.grid_first = K + 1;
+    for (long k = 0; k <= K; ++k) {
       r.reference_grid.push_back({r.reference(r.i_y, k * h), r.reference(r.i_heading, k * h), r.reference(r.i_roll, k * h)});
+      const auto& e = r.reference_grid.back();
+      if (r.grid_first > K && (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)) r.grid_first = k;
+    }
   }
-  const auto full = ModelInfo<Model>::state_names();
   for (int a = 0; a < r.n; ++a) {
     r.gain[a] = r.design.K(0, a);
     const std::string& s = names[a];
@@ -296,15 +311,11 @@ PathRider<Model> design_path_rider(OdeSystem<Model>& sys, const SteadyState& sta
     else if (s == "rot_z") r.index[a] = -3;
     else r.index[a] = ModelInfo<Model>::state(s);
   }
-  (void)full;
   r.names = names;
   r.x0 = start.x;
   const double* q0 = start.x.data() + Model::X::qw;
   r.q0conj = {q0[0], -q0[1], -q0[2], -q0[3]};
-  r.speed = speed;
   r.limit = w.torque_limit;
-  r.preview = w.preview;
-  r.lane = lane;
   return r;
 }
 
@@ -321,6 +332,21 @@ struct MotorcycleRun {
   std::optional<PathRider<Model>> rider;
   std::optional<SteadyTurn> turn;
 };
+
+// The linearisation about a run's upright start with the inputs that held it (the drive torque
+// against drag): the model a pulse response is compared with.
+template <class Model>
+LinearModel linearize_run_start(OdeSystem<Model>& sys, const MotorcycleRun<Model>& run) {
+  const Eigen::VectorXd held = run.start_inputs;
+  sys.set_inputs([held](double, const double*, double* in) {
+    for (int j = 0; j < Model::kNinputs; ++j) in[j] = held[j];
+  });
+  SteadyState st;
+  st.x = run.start;
+  const LinearModel lm = linearize_upright(sys, st);
+  sys.set_inputs(nullptr);
+  return lm;
+}
 
 // The total mass of a tyred-bicycle-like model.
 template <class Model>

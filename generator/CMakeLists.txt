@@ -18,6 +18,7 @@ add_library(bikegen_generator STATIC
   mechanics/kane.cpp
   mechanics/constraints.cpp
   codegen/expr_graph.cpp
+  codegen/jacobian_elimination.cpp
   codegen/c_printer.cpp
   codegen/kernel.cpp
   codegen/emitter.cpp

@@ -1052,6 +1052,62 @@ int ExprGraph::derivative(int root, int var) {
   return memo[root];
 }
 
+std::vector<std::pair<int, int>> ExprGraph::local_partials(int id, const std::vector<char>& dep) {
+  const Node n = nodes_[id];  // copy: the constructors below may reallocate nodes_
+  std::vector<std::pair<int, int>> out;
+  auto add = [&](int arg, auto&& partial) {
+    if (dep[arg] == 2) out.push_back({arg, partial()});
+  };
+  switch (n.op) {
+    case Op::kSymbol:
+    case Op::kNumber: break;
+    case Op::kAdd:
+      for (int a : n.args) add(a, [&] { return number(1.0); });
+      break;
+    case Op::kMul:
+      for (std::size_t i = 0; i < n.args.size(); ++i)
+        add(n.args[i], [&] {
+          std::vector<int> others;
+          for (std::size_t j = 0; j < n.args.size(); ++j)
+            if (j != i) others.push_back(n.args[j]);
+          return make_mul(std::move(others));
+        });
+      break;
+    case Op::kPowInt: {
+      const int b = n.args[0], k = n.payload;
+      if (is_power_of_sqrt(nodes_, n))
+        add(nodes_[b].args[0], [&] { return make_mul({number(0.5 * k), make_pow_int(b, k - 2)}); });
+      else
+        add(b, [&] { return make_mul({number(k), make_pow_int(b, k - 1)}); });
+      break;
+    }
+    case Op::kSqrt: add(n.args[0], [&] { return make_mul({number(0.5), make_pow_int(id, -1)}); }); break;
+    case Op::kPowReal: {
+      const int b = n.args[0], e = n.args[1];
+      add(b, [&] {
+        Node p;
+        p.op = Op::kPowReal;
+        p.args = {b, make_add({e, number(-1.0)})};
+        return make_mul({e, make(p)});
+      });
+      add(e, [&] { return make_mul({id, make_function(Function::kLog, {b})}); });
+      break;
+    }
+    case Op::kFunc:
+      if (static_cast<Function>(n.payload) == Function::kAtan2) {
+        const int y = n.args[0], x = n.args[1];
+        if (dep[x] != 2 && dep[y] != 2) break;
+        const int inv = make_pow_int(make_add({make_pow_int(x, 2), make_pow_int(y, 2)}), -1);
+        add(y, [&] { return make_mul({x, inv}); });
+        add(x, [&] { return make_mul({number(-1.0), y, inv}); });
+      } else {
+        add(n.args[0], [&] { return function_derivative(id); });
+      }
+      break;
+  }
+  return out;
+}
+
 std::vector<char> ExprGraph::dependence(const std::vector<int>& roots, const std::vector<int>& vars) const {
   // 0: not reached, 1: reached and independent of vars, 2: reached and dependent.
   std::vector<char> dep(nodes_.size(), 0);
@@ -1120,59 +1176,11 @@ std::vector<int> ExprGraph::gradient(int root, const std::vector<int>& vars) {
     const int adjoint = make_add(std::move(c->second));
     contributions.erase(c);
     if (adjoint == zero) continue;
-    const Node n = nodes_[id];  // copy: the constructors below may reallocate nodes_
-    auto add_to = [&](int arg, int partial) {
-      if (dep[arg] == 2) contributions[arg].push_back(make_mul({adjoint, partial}));
-    };
-    switch (n.op) {
-      case Op::kSymbol: adjoint_of_symbol[n.payload] = adjoint; break;
-      case Op::kNumber: break;
-      case Op::kAdd:
-        for (int a : n.args)
-          if (dep[a] == 2) contributions[a].push_back(adjoint);
-        break;
-      case Op::kMul:
-        for (std::size_t i = 0; i < n.args.size(); ++i) {
-          if (dep[n.args[i]] != 2) continue;
-          std::vector<int> f{adjoint};
-          for (std::size_t j = 0; j < n.args.size(); ++j)
-            if (j != i) f.push_back(n.args[j]);
-          contributions[n.args[i]].push_back(make_mul(std::move(f)));
-        }
-        break;
-      case Op::kPowInt: {
-        const int b = n.args[0], k = n.payload;
-        if (is_power_of_sqrt(nodes_, n)) {
-          const int x = nodes_[b].args[0];
-          add_to(x, make_mul({number(0.5 * k), make_pow_int(b, k - 2)}));
-        } else {
-          add_to(b, make_mul({number(k), make_pow_int(b, k - 1)}));
-        }
-        break;
-      }
-      case Op::kSqrt: add_to(n.args[0], make_mul({number(0.5), make_pow_int(id, -1)})); break;
-      case Op::kPowReal: {
-        const int b = n.args[0], e = n.args[1];
-        if (dep[b] == 2) {
-          Node p;
-          p.op = Op::kPowReal;
-          p.args = {b, make_add({e, number(-1.0)})};
-          add_to(b, make_mul({e, make(p)}));
-        }
-        if (dep[e] == 2) add_to(e, make_mul({id, make_function(Function::kLog, {b})}));
-        break;
-      }
-      case Op::kFunc:
-        if (static_cast<Function>(n.payload) == Function::kAtan2) {
-          const int y = n.args[0], x = n.args[1];
-          const int inv = make_pow_int(make_add({make_pow_int(x, 2), make_pow_int(y, 2)}), -1);
-          add_to(y, make_mul({x, inv}));
-          add_to(x, make_mul({number(-1.0), y, inv}));
-        } else {
-          add_to(n.args[0], function_derivative(id));
-        }
-        break;
+    if (nodes_[id].op == Op::kSymbol) {
+      adjoint_of_symbol[nodes_[id].payload] = adjoint;
+      continue;
     }
+    for (const auto& [arg, partial] : local_partials(id, dep)) contributions[arg].push_back(make_mul({adjoint, partial}));
   }
   std::vector<int> out;
   for (int v : vars) {
@@ -1189,6 +1197,8 @@ std::vector<int> ExprGraph::jacobian(const std::vector<int>& f, const std::vecto
   if (mode == JacobianMode::kForward) {
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < m; ++i) out[j * m + i] = derivative(f[i], vars[j]);
+  } else if (mode == JacobianMode::kElimination) {
+    return jacobian_by_elimination(f, vars);
   } else {
     for (std::size_t i = 0; i < m; ++i) {
       const std::vector<int> g = gradient(f[i], vars);

@@ -100,12 +100,16 @@ class ExprGraph {
   // Gradient of `node` with respect to the symbols `vars`, reverse mode: one sweep from
   // the node to the symbols, accumulating adjoints. Memoised per (node, vars).
   std::vector<int> gradient(int node, const std::vector<int>& vars);
-  enum class JacobianMode { kForward, kReverse };
+  enum class JacobianMode { kForward, kReverse, kElimination };
   // Column-major Jacobian d f[i] / d vars[j]: forward mode (derivative() of every entry,
-  // one sweep per variable) or reverse mode (gradient() of every output). Both give the
-  // same values; which gives less code after CSE depends on the Jacobian (see
-  // generate_kernels, which tries both).
+  // one sweep per variable), reverse mode (gradient() of every output) or vertex
+  // elimination in Markowitz order (jacobian_by_elimination). All give the same values;
+  // which gives less code after CSE depends on the Jacobian (see generate_kernels, which
+  // tries them all).
   std::vector<int> jacobian(const std::vector<int>& f, const std::vector<int>& vars, JacobianMode mode);
+  // Column-major Jacobian by vertex elimination on the linearised graph, the vertex of
+  // smallest (in-degree x out-degree) first (jacobian_elimination.cpp).
+  std::vector<int> jacobian_by_elimination(const std::vector<int>& f, const std::vector<int>& vars);
   // Zero equivalence by evaluation: each root (a Jacobian entry) is evaluated, with its
   // derivatives with respect to the values of the non-smooth functions it contains, at
   // two generic points (symbols at fixed pseudo-random values in [0.35, 0.85], every
@@ -148,6 +152,10 @@ class ExprGraph {
   int remake(const Node& n, std::vector<int> args);
   // d f(x)/dx for a one-argument function node `id` = f(x); atan2 separately.
   int function_derivative(int id);
+  // The partial derivatives of node `id` with respect to each of its arguments that `dep`
+  // (from dependence()) marks dependent, as (argument, partial) pairs, one per occurrence;
+  // reverse mode and vertex elimination share them.
+  std::vector<std::pair<int, int>> local_partials(int id, const std::vector<char>& dep);
   // Marks the nodes reachable from `roots` that depend on any symbol in `vars`.
   std::vector<char> dependence(const std::vector<int>& roots, const std::vector<int>& vars) const;
   void sort_args(std::vector<int>& args) const;

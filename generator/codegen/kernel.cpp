@@ -136,12 +136,13 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     }
   }
 
-  // Forward or reverse mode, per Jacobian: both are formed on the graph (cheap), each run
-  // alone through CSE and printed, and the one with fewer operations is kept (forward on a
-  // tie). Neither wins everywhere: reverse needs fewer for the tyred bicycle's df/d(q,u,z)
-  // (9 x 23) and dg/d(q,u,z) (4 x 23), forward for d(M a)/dq (9 x 10) and for the
-  // single wheel's df/d(q,u,z) (6 x 13), and no estimate from the graph's shape before CSE
-  // told them apart.
+  // Forward mode, reverse mode or vertex elimination, per Jacobian: all are formed on the
+  // graph (cheap), each run alone through CSE and printed, and the one with the fewest
+  // operations is kept (in that order on a tie). None wins everywhere: elimination needs
+  // the fewest for the tyred bicycle's df/d(q,u,z) (9 x 23: 4,431 against 5,259 reverse
+  // and 6,344 forward), reverse for its dg/d(q,u,z) (4 x 23: 2,440 against 2,957 and
+  // 4,039), forward for d(M a)/dq (9 x 10: 571 against 637 and 995), and no estimate from
+  // the graph's shape before CSE told them apart.
   // With `baked`, every parameter's node is replaced by its value, constants folding on the
   // way up (one substitution for the whole graph, so shared nodes stay shared).
   std::unordered_map<int, int> baked_values;
@@ -168,12 +169,15 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       g.optimise();
       return print_c(g, layout, symbol_name);
     };
+    const std::vector<int> eliminated =
+        bake(model.simplify_identities(model.jacobian(j.f, j.vars, ExprGraph::JacobianMode::kElimination)));
     j.entries = forward;
     j.trial = trial(forward);
-    if (reverse != forward) {
-      PrintedKernel r = trial(reverse);
+    for (const std::vector<int>* other : {&reverse, &eliminated}) {
+      if (*other == j.entries) continue;
+      PrintedKernel r = trial(*other);
       if (r.ops.total() < j.trial.ops.total()) {
-        j.entries = reverse;
+        j.entries = *other;
         j.trial = std::move(r);
       }
     }
@@ -189,12 +193,6 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       const auto& nodes = a.jacobian >= 0 ? jacobians[a.jacobian].entries : a.nodes;
       roots.insert(roots.end(), nodes.begin(), nodes.end());
     }
-    std::uint64_t digest = fingerprint_mix(0, specs[k].name + "\n" + specs[k].description);
-    digest = fingerprint_mix(digest, specs[k].takes_multiplier);
-    for (const auto& arr : specs[k].arrays)
-      digest = fingerprint_mix(digest, arr.name + ":" + std::to_string(arr.rows) + "x" + std::to_string(arr.cols));
-    for (int r : roots) digest = fingerprint_mix(digest, model.node(r).fingerprint);
-    gk.digest = digest;
     const bool alone = arrays[k].size() == 1 && arrays[k][0].jacobian >= 0 &&
                        jacobians[arrays[k][0].jacobian].trial_array == specs[k].arrays[0].name;
     if (alone) {
@@ -203,7 +201,52 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       ExprGraph g = model.extract(roots);
       g.optimise();
       gk.code = print_c(g, layouts[k], symbol_name);
+      // A kernel of several Jacobians (the fused step_jacobians) also tries them formed
+      // together: one vertex elimination over all their functions and variables, so
+      // that what the functions share (the tyre's slip, both the force and its relaxation
+      // use it) is multiplied out once. Kept when CSE makes it cheaper.
+      std::vector<int> joint_f, joint_vars;
+      int jacobian_arrays = 0;
+      for (const auto& a : arrays[k]) {
+        if (a.jacobian < 0) continue;
+        ++jacobian_arrays;
+        const Jacobian& j = jacobians[a.jacobian];
+        joint_f.insert(joint_f.end(), j.f.begin(), j.f.end());
+        for (int v : j.vars)
+          if (std::find(joint_vars.begin(), joint_vars.end(), v) == joint_vars.end()) joint_vars.push_back(v);
+      }
+      if (jacobian_arrays >= 2) {
+        const std::vector<int> joint = bake(model.simplify_identities(
+            model.jacobian(joint_f, joint_vars, ExprGraph::JacobianMode::kElimination)));
+        std::vector<int> joint_roots;
+        std::size_t row0 = 0;
+        for (const auto& a : arrays[k]) {
+          if (a.jacobian < 0) {
+            joint_roots.insert(joint_roots.end(), a.nodes.begin(), a.nodes.end());
+            continue;
+          }
+          const Jacobian& j = jacobians[a.jacobian];
+          for (int v : j.vars) {
+            const std::size_t col = std::find(joint_vars.begin(), joint_vars.end(), v) - joint_vars.begin();
+            for (std::size_t i = 0; i < j.f.size(); ++i) joint_roots.push_back(joint[col * joint_f.size() + row0 + i]);
+          }
+          row0 += j.f.size();
+        }
+        ExprGraph gj = model.extract(joint_roots);
+        gj.optimise();
+        PrintedKernel pj = print_c(gj, layouts[k], symbol_name);
+        if (pj.ops.total() < gk.code.ops.total()) {
+          gk.code = std::move(pj);
+          roots = std::move(joint_roots);
+        }
+      }
     }
+    std::uint64_t digest = fingerprint_mix(0, specs[k].name + "\n" + specs[k].description);
+    digest = fingerprint_mix(digest, specs[k].takes_multiplier);
+    for (const auto& arr : specs[k].arrays)
+      digest = fingerprint_mix(digest, arr.name + ":" + std::to_string(arr.rows) + "x" + std::to_string(arr.cols));
+    for (int r : roots) digest = fingerprint_mix(digest, model.node(r).fingerprint);
+    gk.digest = digest;
     std::set<std::string> used;
     for (int id : gk.code.used_symbols) {
       if (id == -1) used.insert("t");

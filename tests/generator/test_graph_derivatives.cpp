@@ -187,8 +187,9 @@ struct Checked {
   double worst_bound_rel = 0;  // max bound / max(|GiNaC| of the Jacobian), over entries
 };
 
-// Compares the Jacobian of problem.f by problem.vars formed on the graph (forward and
-// reverse mode) with GiNaC's diff at each point; returns failures as text.
+// Compares the Jacobian of problem.f by problem.vars formed on the graph (forward mode,
+// reverse mode and vertex elimination) with GiNaC's diff at each point; returns failures
+// as text.
 std::string compare(const Problem& pb, const std::vector<std::vector<double>>& points, Checked& st) {
   bikegen::register_nonsmooth_functions();
   ExprGraph g(pb.resolve);
@@ -198,9 +199,11 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
   for (const auto& v : pb.vars) vars.push_back(pb.resolve(v).id);
   const auto forward = g.jacobian(f, vars, ExprGraph::JacobianMode::kForward);
   const auto reverse = g.jacobian(f, vars, ExprGraph::JacobianMode::kReverse);
-  // What the generator emits: identities at generic points made exact (both modes).
+  const auto eliminated = g.jacobian(f, vars, ExprGraph::JacobianMode::kElimination);
+  // What the generator emits: identities at generic points made exact (every mode).
   const auto simplified_forward = g.simplify_identities(forward);
   const auto simplified_reverse = g.simplify_identities(reverse);
+  const auto simplified_eliminated = g.simplify_identities(eliminated);
   std::vector<ex> reference;  // GiNaC's diff, column-major
   for (const auto& v : pb.vars)
     for (const auto& e : pb.f) reference.push_back(e.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
@@ -245,8 +248,10 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
       st.nonzero += ref != 0;
       for (const auto& [mode, jac] :
            {std::make_pair("forward", &forward), std::make_pair("reverse", &reverse),
+            std::make_pair("elimination", &eliminated),
             std::make_pair("forward simplified", &simplified_forward),
-            std::make_pair("reverse simplified", &simplified_reverse)}) {
+            std::make_pair("reverse simplified", &simplified_reverse),
+            std::make_pair("elimination simplified", &simplified_eliminated)}) {
         const Value& x = val[(*jac)[e]];
         const double err = std::fabs(x.v - ref);
         double bound = 2 * x.err;
@@ -298,6 +303,9 @@ class Functions : public ::testing::Test {
     add("nsign", nsign(x_ - y_) * w_ * w_ + nsign(w_) * x_);
     add("nramp", nramp(x_ * y_ - 1) * w_ + nramp(w_ - x_) * nramp(y_) + pow(nramp(x_), 2));
     add("nstep", nstep(x_) * x_ * y_ + nstep(y_ - w_) * nramp(x_ - w_));
+    // A whole output that is also a term of another (the first): an intermediate vertex
+    // of vertex elimination as well as an output.
+    add("term of another", sin(x_ * y_));
     add("tyre-like", nstep(-w_) * nramp(-c_ * w_ - x_ * y_) * (x_ - y_) / (nabs(x_) + GiNaC::numeric(1, 10)));
   }
   void add(const std::string& name, const ex& e) {
@@ -316,7 +324,7 @@ TEST_F(Functions, JacobianOnTheGraphEqualsGinacDiffAtRandomPoints) {
   Checked st;
   const std::string failures = compare(pb_, points, st);
   EXPECT_TRUE(failures.empty()) << failures;
-  EXPECT_EQ(st.entries, 40L * 16 * 3);  // each in four forms
+  EXPECT_EQ(st.entries, 40L * 17 * 3);  // each in six forms
   EXPECT_GT(st.nonzero, st.entries / 2);
   // The bound is a rounding bound: a few hundred ulps of the Jacobian's size at most.
   EXPECT_LT(st.worst_bound_rel, 1e-13);
@@ -363,6 +371,7 @@ TEST_F(Functions, DerivativesAreMemoisedAndShared) {
   for (const auto& e : pb_.f) f.push_back(g.add_expression(e));
   for (const auto& v : pb_.vars) vars.push_back(pb_.resolve(v).id);
   for (auto mode : {ExprGraph::JacobianMode::kForward, ExprGraph::JacobianMode::kReverse}) {
+    // (Vertex elimination keeps no memo: the generator forms each Jacobian once that way.)
     const auto first = g.jacobian(f, vars, mode);
     const std::size_t size = g.nodes().size();
     const auto again = g.jacobian(f, vars, mode);

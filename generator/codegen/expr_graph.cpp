@@ -535,6 +535,80 @@ void ExprGraph::canonicalise() {
   keep_alive_.clear();
 }
 
+namespace {
+
+// The pairs of extract_shared_pairs by key: an open-addressed table (linear probing, a
+// power-of-two size at most half full) over a pool that never moves an entry. A pair
+// whose count falls to 0 stays in the pool and counts as absent; made again, it starts
+// afresh. (std::unordered_map made a node per pair and a bucket walk per look-up: a
+// sixth of the whole regeneration.) A pair's first holder is kept in place, the others in
+// a vector: most pairs only ever have one, and allocating for each was a cost of its own.
+struct SharedPair {
+  int count = 0;
+  int risen_in = -1;  // the extraction in which it last joined `risen`
+  int first_user = -1;
+  std::vector<int> more_users;  // the nodes that held it at some time, after the first
+
+  void add_user(int u) {
+    if (first_user < 0) first_user = u;
+    else more_users.push_back(u);
+  }
+  template <class F>
+  void for_each_user(F f) const {
+    if (first_user >= 0) f(first_user);
+    for (int u : more_users) f(u);
+  }
+};
+
+class PairTable {
+ public:
+  using Key = std::uint64_t;
+
+  // The pair of `key`, or nullptr if it has none (or a count of 0).
+  SharedPair* find(Key key) {
+    const int i = slot_of(key);
+    if (slot_pair_[i] < 0 || pool_[slot_pair_[i]].count == 0) return nullptr;
+    return &pool_[slot_pair_[i]];
+  }
+  // The pair of `key`, made (or made afresh) with a count of 0 if it has none.
+  SharedPair& operator[](Key key) {
+    if (2 * (pool_.size() + 1) > slot_pair_.size()) grow();
+    const int i = slot_of(key);
+    if (slot_pair_[i] < 0) {
+      slot_pair_[i] = static_cast<int>(pool_.size());
+      pool_.emplace_back();
+      keys_.push_back(key);
+      return pool_.back();
+    }
+    SharedPair& p = pool_[slot_pair_[i]];
+    if (p.count == 0) p = SharedPair{};
+    return p;
+  }
+  template <class F>
+  void for_each(F f) const {
+    for (std::size_t i = 0; i < pool_.size(); ++i)
+      if (pool_[i].count > 0) f(keys_[i], pool_[i]);
+  }
+
+ private:
+  int slot_of(Key key) const {
+    const std::size_t mask = slot_pair_.size() - 1;
+    std::size_t i = static_cast<std::size_t>(mix(0x9a1c, key)) & mask;
+    while (slot_pair_[i] >= 0 && keys_[slot_pair_[i]] != key) i = (i + 1) & mask;
+    return static_cast<int>(i);
+  }
+  void grow() {
+    slot_pair_.assign(std::max<std::size_t>(1024, 2 * slot_pair_.size()), -1);
+    for (std::size_t p = 0; p < pool_.size(); ++p) slot_pair_[slot_of(keys_[p])] = static_cast<int>(p);
+  }
+
+  std::vector<int> slot_pair_;  // pool index per slot, -1 empty
+  std::vector<SharedPair> pool_;
+  std::vector<Key> keys_;  // per pool entry
+};
+
+}  // namespace
+
 int ExprGraph::extract_shared_pairs(int max_args_considered) {
   // Pair key: (op, a, b) with a <= b, over the argument lists of sums and products, packed
   // into one integer whose order is the lexicographic order of (op, a, b).
@@ -549,12 +623,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
 
   // Per pair: the exact number of distinct nodes holding it, and the nodes that held it at
   // some time (checked against their current arguments when the pair is extracted).
-  struct Pair {
-    int count = 0;
-    std::vector<int> users;
-    int risen_in = -1;  // the extraction in which it last joined `risen`
-  };
-  std::unordered_map<Key, Pair> pairs;
+  PairTable pairs;
   auto considered = [&](int id) {
     const Node& n = nodes_[id];
     return is_commutative(n.op) && n.args.size() >= 2 &&
@@ -644,13 +713,14 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   for (std::size_t id = 0; id < nodes_.size(); ++id) {
     if (!considered(static_cast<int>(id))) continue;
     for (Key k : pairs_of(static_cast<int>(id))) {
-      Pair& p = pairs[k];
+      SharedPair& p = pairs[k];
       ++p.count;
-      p.users.push_back(static_cast<int>(id));
+      p.add_user(static_cast<int>(id));
     }
   }
-  for (const auto& [k, p] : pairs)
+  pairs.for_each([&](Key k, const SharedPair& p) {
     if (p.count >= 2) heap.push({p.count, k});
+  });
 
   int extracted = 0;
   std::vector<int> users;
@@ -659,21 +729,23 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   while (!heap.empty()) {
     auto [count, key] = heap.top();
     heap.pop();
-    auto it = pairs.find(key);
-    if (it == pairs.end()) continue;
-    if (it->second.count != count) {
-      if (it->second.count >= 2) heap.push({it->second.count, key});
+    SharedPair* top = pairs.find(key);
+    if (!top) continue;
+    if (top->count != count) {
+      if (top->count >= 2) heap.push({top->count, key});
       continue;
     }
     risen.clear();
     ++round;
     // The current holders, ascending (stale entries and repeats dropped).
     users.clear();
-    for (int u : it->second.users)
+    top->for_each_user([&](int u) {
       if (holds(u, key)) users.push_back(u);
+    });
     std::sort(users.begin(), users.end());
     users.erase(std::unique(users.begin(), users.end()), users.end());
-    it->second.users = users;
+    top->first_user = users.empty() ? -1 : users[0];
+    top->more_users.assign(users.begin() + (users.empty() ? 0 : 1), users.end());
     if (static_cast<int>(users.size()) != count)
       throw std::logic_error("extract_shared_pairs: pair count out of step with its holders");
     const Op op = key_op(key);
@@ -700,9 +772,9 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
         others.erase(std::unique(others.begin(), others.end()), others.end());
         for (int x : others) {
           const Key k = key_of(list_op, std::min(x, pair_node), std::max(x, pair_node));
-          Pair& pr = pairs[k];
+          SharedPair& pr = pairs[k];
           ++pr.count;
-          pr.users.push_back(p);
+          pr.add_user(p);
           if (pr.risen_in != round) {
             pr.risen_in = round;
             risen.push_back(k);
@@ -723,8 +795,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       // Drop u's pairs, rewrite its arguments, add its new pairs.
       if (considered(u))
         for (Key k : pairs_of(u)) {
-          auto o = pairs.find(k);
-          if (o != pairs.end() && --o->second.count == 0) pairs.erase(o);
+          if (SharedPair* o = pairs.find(k)) --o->count;  // at 0 it counts as absent
         }
       auto& args = nodes_[u].args;
       auto ia = std::find(args.begin(), args.end(), a);
@@ -735,9 +806,9 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       std::sort(args.begin(), args.end());
       if (considered(u))
         for (Key k : pairs_of(u)) {
-          Pair& p = pairs[k];
+          SharedPair& p = pairs[k];
           ++p.count;
-          p.users.push_back(u);
+          p.add_user(u);
           if (p.risen_in != round) {
             p.risen_in = round;
             risen.push_back(k);
@@ -747,8 +818,8 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     // (A pair erased and made again in this extraction may be listed twice: a repeated
     // entry in the heap is harmless, as any entry with a count out of date is.)
     for (Key k : risen) {
-      auto p = pairs.find(k);
-      if (p != pairs.end() && p->second.count >= 2) heap.push({p->second.count, k});
+      const SharedPair* p = pairs.find(k);
+      if (p && p->count >= 2) heap.push({p->count, k});
     }
   }
   return extracted;
@@ -1292,15 +1363,18 @@ std::vector<int> ExprGraph::simplify_identities(const std::vector<int>& roots, i
   using Real = long double;
   constexpr Real kZero = 1e-12L;  // relative to the magnitude (see the header)
   // The nodes below the roots in post-order, and the non-smooth functions among them.
+  // (Indexed by node id, not hashed: looking positions up in a hash map for every argument
+  // of every node was most of this function's time.)
   std::vector<int> order;
-  std::unordered_map<int, int> position;  // node -> index in order
-  std::vector<int> free_nodes;            // non-smooth nodes, by free-value index
-  std::unordered_map<int, int> free_index;
+  std::vector<int> position(nodes_.size(), -1);    // node -> index in order, -1 not reached
+  std::vector<int> free_nodes;                     // non-smooth nodes, by free-value index
+  std::vector<int> free_index(nodes_.size(), -1);  // node -> its free-value index
+  std::vector<std::pair<int, std::size_t>> stack;
   for (int root : roots) {
-    std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+    stack.assign(1, {root, 0});
     while (!stack.empty()) {
       const int id = stack.back().first;
-      if (position.count(id)) {
+      if (position[id] >= 0) {
         stack.pop_back();
         continue;
       }
@@ -1309,15 +1383,15 @@ std::vector<int> ExprGraph::simplify_identities(const std::vector<int>& roots, i
       if (!is_nonsmooth(nodes_[id]) && next < nodes_[id].args.size()) {
         ++stack.back().second;
         const int child = nodes_[id].args[next];
-        if (!position.count(child)) stack.push_back({child, 0});
+        if (position[child] < 0) stack.push_back({child, 0});
         continue;
       }
       stack.pop_back();
       if (is_nonsmooth(nodes_[id])) {
-        free_index.emplace(id, static_cast<int>(free_nodes.size()));
+        free_index[id] = static_cast<int>(free_nodes.size());
         free_nodes.push_back(id);
       }
-      position.emplace(id, static_cast<int>(order.size()));
+      position[id] = static_cast<int>(order.size());
       order.push_back(id);
     }
   }
@@ -1339,14 +1413,14 @@ std::vector<int> ExprGraph::simplify_identities(const std::vector<int>& roots, i
       const Node& node = nodes_[order[i]];
       Real* t = P.t.data() + i * m;  // m may be 0 (no non-smooth function): no element to index
       Real* tm = P.tm.data() + i * m;
-      auto at = [&](int arg) { return static_cast<std::size_t>(position.at(arg)); };
+      auto at = [&](int arg) { return static_cast<std::size_t>(position[arg]); };
       Real& v = P.v[i];
       Real& mag = P.mag[i];
       if (is_nonsmooth(node)) {
         v = 0.5L + unit_of(fingerprint_mix(node.fingerprint, static_cast<std::uint64_t>(p)));
         mag = v;
-        t[free_index.at(order[i])] = 1.0;
-        tm[free_index.at(order[i])] = 1.0;
+        t[free_index[order[i]]] = 1.0;
+        tm[free_index[order[i]]] = 1.0;
         continue;
       }
       switch (node.op) {
@@ -1455,7 +1529,7 @@ std::vector<int> ExprGraph::simplify_identities(const std::vector<int>& roots, i
   std::vector<int> out;
   out.reserve(roots.size());
   for (int root : roots) {
-    const std::size_t i = static_cast<std::size_t>(position.at(root));
+    const std::size_t i = static_cast<std::size_t>(position[root]);
     auto negligible = [&](Real x, Real scale) { return std::isfinite(x) && std::isfinite(scale) && std::fabs(x) <= kZero * scale; };
     bool zero = nodes_[root].op != Op::kNumber;
     for (const Point& P : pts) zero = zero && P.mag[i] > 0 && negligible(P.v[i], P.mag[i]);

@@ -13,6 +13,7 @@ add_library(bikegen_generator STATIC
   bikegen_main.cpp
   core/symbols.cpp
   core/nonsmooth.cpp
+  core/function_chain_rule.cpp
   core/model.cpp
   mechanics/vector.cpp
   mechanics/kane.cpp

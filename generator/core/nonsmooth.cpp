@@ -1,5 +1,7 @@
 #include "core/nonsmooth.hpp"
 
+#include "core/function_chain_rule.hpp"
+
 namespace bikegen {
 
 using GiNaC::ex;
@@ -57,6 +59,9 @@ void register_nonsmooth_functions() {
   (void)nsign_SERIAL::serial;
   (void)nramp_SERIAL::serial;
   (void)nstep_SERIAL::serial;
+  // Every process that builds models calls this first: from here on diff differentiates
+  // functions without throwing an exception (core/function_chain_rule.hpp).
+  install_function_chain_rule();
 }
 
 }  // namespace bikegen

@@ -21,7 +21,8 @@ DECLARE_FUNCTION_1P(nsign)
 DECLARE_FUNCTION_1P(nramp)
 DECLARE_FUNCTION_1P(nstep)
 
-// Called once at start-up so that the registration objects are linked in.
+// Called once at start-up so that the registration objects are linked in; also installs
+// the chain rule that lets diff differentiate functions without exceptions.
 void register_nonsmooth_functions();
 
 }  // namespace bikegen

@@ -151,13 +151,57 @@ int ExprGraph::make(Node n) {
     if (constant) return number(fold(n, nodes_));
   }
   if (is_commutative(n.op)) sort_args(n.args);
-  auto it = interned_.find(n);
-  if (it != interned_.end()) return it->second;
+  const std::uint64_t h = KeyHash{}(n);
+  const int found = find_interned(n, h);
+  if (found >= 0) return found;
   n.fingerprint = fingerprint_of(n, nodes_);
-  int id = static_cast<int>(nodes_.size());
-  interned_.emplace(n, id);
+  const int id = static_cast<int>(nodes_.size());
   nodes_.push_back(std::move(n));
+  intern(id, h);
   return id;
+}
+
+int ExprGraph::find_interned(const Node& n, std::uint64_t h) const {
+  if (interned_slots_.empty()) return -1;
+  const std::size_t mask = interned_slots_.size() - 1;
+  for (std::size_t i = static_cast<std::size_t>(h) & mask; interned_slots_[i] >= 0; i = (i + 1) & mask)
+    if (interned_hashes_[i] == h && KeyEq{}(nodes_[interned_slots_[i]], n)) return interned_slots_[i];
+  if (!rewritten_keys_.empty()) {
+    auto it = rewritten_keys_.find(n);
+    if (it != rewritten_keys_.end()) return it->second;
+  }
+  return -1;
+}
+
+void ExprGraph::intern(int id, std::uint64_t h) {
+  if (2 * (interned_count_ + 1) > interned_slots_.size()) {
+    std::vector<int> slots = std::move(interned_slots_);
+    std::vector<std::uint64_t> hashes = std::move(interned_hashes_);
+    const std::size_t size = std::max<std::size_t>(64, 2 * slots.size());
+    interned_slots_.assign(size, -1);
+    interned_hashes_.assign(size, 0);
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+      if (slots[j] < 0) continue;
+      std::size_t i = static_cast<std::size_t>(hashes[j]) & (size - 1);
+      while (interned_slots_[i] >= 0) i = (i + 1) & (size - 1);
+      interned_slots_[i] = slots[j];
+      interned_hashes_[i] = hashes[j];
+    }
+  }
+  const std::size_t mask = interned_slots_.size() - 1;
+  std::size_t i = static_cast<std::size_t>(h) & mask;
+  for (; interned_slots_[i] >= 0; i = (i + 1) & mask)
+    if (interned_hashes_[i] == h && KeyEq{}(nodes_[interned_slots_[i]], nodes_[id])) return;  // the first stays
+  interned_slots_[i] = id;
+  interned_hashes_[i] = h;
+  ++interned_count_;
+}
+
+void ExprGraph::clear_interned() {
+  interned_slots_.clear();
+  interned_hashes_.clear();
+  interned_count_ = 0;
+  rewritten_keys_.clear();
 }
 
 int ExprGraph::number(double v) {
@@ -529,8 +573,8 @@ void ExprGraph::canonicalise() {
   }
   nodes_ = std::move(out);
   for (int& o : outputs_) o = new_id[o];
-  interned_.clear();
-  for (std::size_t i = 0; i < nodes_.size(); ++i) interned_.emplace(nodes_[i], static_cast<int>(i));
+  clear_interned();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) intern(static_cast<int>(i), KeyHash{}(nodes_[i]));
   memo_.clear();
   keep_alive_.clear();
 }
@@ -887,6 +931,7 @@ int ExprGraph::factor_sums(std::vector<char>* rewritten_nodes) {
     outer.push_back(sum);
     if (scale != 1.0) outer.push_back(number(scale));
     Node& n = nodes_[id];  // make_* may have reallocated nodes_: take the reference now
+    rewritten_keys_.emplace(n, static_cast<int>(id));
     n.op = Op::kMul;
     n.args = std::move(outer);
     uses.resize(nodes_.size(), 0);
@@ -922,7 +967,7 @@ void ExprGraph::rebuild(const std::vector<char>* rewritten) {
   // third of the optimisation's time went to remaking them).
   std::vector<Node> old = std::move(nodes_);
   nodes_.clear();
-  interned_.clear();
+  clear_interned();
   std::vector<int> map(old.size(), -1);
   std::vector<char> changed(old.size(), 0);  // came out different from a plain copy
   for (int& root : outputs_) {
@@ -1292,7 +1337,7 @@ ExprGraph ExprGraph::extract(const std::vector<int>& roots) const {
       for (int& a : m.args) a = map[a];
       map[id] = static_cast<int>(g.nodes_.size());
       g.nodes_.push_back(std::move(m));
-      g.interned_.emplace(g.nodes_.back(), map[id]);
+      g.intern(map[id], KeyHash{}(g.nodes_.back()));
     }
     g.outputs_.push_back(map[root]);
   }

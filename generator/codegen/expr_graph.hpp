@@ -161,10 +161,26 @@ class ExprGraph {
     bool operator()(const Node& a, const Node& b) const;
   };
 
+  // Hash-consing: the id of the node equal to `n` (hash `h`, KeyHash's), or -1; and
+  // entering node `id` under hash `h` (unless a node equal to it is already in).
+  int find_interned(const Node& n, std::uint64_t h) const;
+  void intern(int id, std::uint64_t h);
+  void clear_interned();
+
   SymbolResolver resolver_;
   std::vector<Node> nodes_;
   std::vector<int> outputs_;
-  std::unordered_map<Node, int, KeyHash, KeyEq> interned_;
+  // The hash-consing table: node ids in open-addressed slots (linear probing, a power-of-two
+  // size at most half full), with the hash each was entered under, compared against
+  // nodes_. (A map keyed on Node held a second copy of every node's arguments: an
+  // allocation per node made and per node copied into a graph.)
+  std::vector<int> interned_slots_;  // node id, -1 empty
+  std::vector<std::uint64_t> interned_hashes_;
+  std::size_t interned_count_ = 0;
+  // Nodes that factor_sums rewrote in place, under the contents they were entered with: a
+  // constructor asked for those contents is given the rewritten node, which is equal in
+  // value (as it was when the table held copies of the nodes).
+  std::unordered_map<Node, int, KeyHash, KeyEq> rewritten_keys_;
   std::unordered_map<const GiNaC::basic*, int> memo_;
   // Derivative memo: per variable (symbol id), d(node)/d(var) by node id, -1 unknown.
   std::unordered_map<int, std::vector<int>> derivatives_;

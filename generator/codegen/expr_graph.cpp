@@ -769,6 +769,7 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   int extracted = 0;
   std::vector<int> users;
   std::vector<Key> risen;  // the pairs whose count rose in this extraction
+  std::vector<Key> before, after;  // a holder's pairs before and after its rewrite
   int round = 0;            // which extraction (counting the ones that found a current top)
   while (!heap.empty()) {
     auto [count, key] = heap.top();
@@ -836,11 +837,13 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
     ++extracted;
     for (int u : users) {
       if (u == pair_node) continue;
-      // Drop u's pairs, rewrite its arguments, add its new pairs.
-      if (considered(u))
-        for (Key k : pairs_of(u)) {
-          if (SharedPair* o = pairs.find(k)) --o->count;  // at 0 it counts as absent
-        }
+      // Rewrite u's arguments; drop the pairs it no longer holds and add the ones it now
+      // holds. Only the pairs with a or b (and with the pair node) change: the two sorted
+      // lists are merged, so the pairs among u's other arguments (most of them, in a long
+      // sum) are not looked up at all. (Dropping all and adding all again, two table
+      // look-ups per pair per holder per extraction, was most of this function's time.)
+      before.clear();
+      if (considered(u)) before = pairs_of(u);
       auto& args = nodes_[u].args;
       auto ia = std::find(args.begin(), args.end(), a);
       if (ia != args.end()) args.erase(ia);
@@ -848,17 +851,35 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
       if (ib != args.end()) args.erase(ib);
       args.push_back(pair_node);
       std::sort(args.begin(), args.end());
-      if (considered(u))
-        for (Key k : pairs_of(u)) {
-          SharedPair& p = pairs[k];
-          ++p.count;
-          p.add_user(u);
-          if (p.risen_in != round) {
-            p.risen_in = round;
-            risen.push_back(k);
-          }
+      after.clear();
+      if (considered(u)) after = pairs_of(u);
+      auto drop = [&](Key k) {
+        if (SharedPair* o = pairs.find(k)) --o->count;  // at 0 it counts as absent
+      };
+      auto add = [&](Key k) {
+        SharedPair& p = pairs[k];
+        ++p.count;
+        p.add_user(u);
+        if (p.risen_in != round) {
+          p.risen_in = round;
+          risen.push_back(k);
         }
+      };
+      std::size_t i = 0, j = 0;
+      while (i < before.size() || j < after.size()) {
+        if (j == after.size() || (i < before.size() && before[i] < after[j])) {
+          drop(before[i++]);
+        } else if (i == before.size() || after[j] < before[i]) {
+          add(after[j++]);
+        } else {
+          ++i;
+          ++j;
+        }
+      }
     }
+    // The extracted pair's own entry was the one popped: a holder with a and b twice (a +
+    // a + b + b) still holds it, so it is queued again like a risen one.
+    risen.push_back(key);
     // (A pair erased and made again in this extraction may be listed twice: a repeated
     // entry in the heap is harmless, as any entry with a count out of date is.)
     for (Key k : risen) {

@@ -15,7 +15,7 @@ std::vector<ex> constraint_matrix(const std::vector<ex>& rows, const std::vector
   std::vector<ex> A;
   A.reserve(rows.size() * u.size());
   for (const auto& uj : u)
-    for (const auto& r : rows) A.push_back(r.diff(ex_to<symbol>(uj)));
+    for (const auto& r : rows) A.push_back(derivative(r, ex_to<symbol>(uj)));
   return A;
 }
 
@@ -159,7 +159,7 @@ SecondOrderForm linearise_steady_motion(const ConstrainedSystem& sys, const Stea
   // Substitution of symbols only: GiNaC's pattern matching is not needed and costs time.
   const unsigned kPlain = GiNaC::subs_options::no_pattern;
   auto at = [&](const ex& e) { return e.subs(op.point, kPlain); };
-  auto d = [](const ex& e, const ex& s) { return e.diff(ex_to<symbol>(s)); };
+  auto d = [](const ex& e, const ex& s) { return derivative(e, ex_to<symbol>(s)); };
 
   // The coordinates that perturb: x first, then the dependent ones. No other coordinate may
   // appear in the equations (position in the plane, heading and wheel angles are ignorable).

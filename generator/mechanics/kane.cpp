@@ -21,16 +21,16 @@ TimeDerivative::TimeDerivative(const SymbolRegistry& reg, std::vector<ex> coordi
 }
 
 ex TimeDerivative::operator()(const ex& e, bool speed_rates) const {
-  ex r = e.diff(ex_to<symbol>(reg_.time()));
+  ex r = derivative(e, ex_to<symbol>(reg_.time()));
   for (std::size_t i = 0; i < q_.size(); ++i)
-    if (e.has(q_[i])) r += e.diff(ex_to<symbol>(q_[i])) * qdot_[i];
+    if (e.has(q_[i])) r += derivative(e, ex_to<symbol>(q_[i])) * qdot_[i];
   if (speed_rates)
     for (std::size_t i = 0; i < u_.size(); ++i)
-      if (e.has(u_[i])) r += e.diff(ex_to<symbol>(u_[i])) * ud_[i];
+      if (e.has(u_[i])) r += derivative(e, ex_to<symbol>(u_[i])) * ud_[i];
   for (std::size_t i = 0; i < z_.size(); ++i)
     if (e.has(z_[i])) {
       if (zdot_.empty()) throw std::logic_error("time derivative of a state without its rate");
-      r += e.diff(ex_to<symbol>(z_[i])) * zdot_[i];
+      r += derivative(e, ex_to<symbol>(z_[i])) * zdot_[i];
     }
   return r;
 }

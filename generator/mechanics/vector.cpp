@@ -15,7 +15,18 @@ ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] *
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-Vec3 diff(const Vec3& a, const GiNaC::symbol& s) { return {a[0].diff(s), a[1].diff(s), a[2].diff(s)}; }
+ex derivative(const ex& e, const GiNaC::symbol& s) {
+  if (!e.has(s)) return 0;
+  if (!GiNaC::is_exactly_a<GiNaC::add>(e)) return e.diff(s);
+  GiNaC::exvector terms;
+  terms.reserve(e.nops());
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (e.op(i).has(s)) terms.push_back(e.op(i));
+  if (terms.size() == e.nops()) return e.diff(s);
+  return GiNaC::ex(GiNaC::add(terms)).diff(s);
+}
+
+Vec3 diff(const Vec3& a, const GiNaC::symbol& s) { return {derivative(a[0], s), derivative(a[1], s), derivative(a[2], s)}; }
 Vec3 subs(const Vec3& a, const GiNaC::exmap& m) { return {a[0].subs(m), a[1].subs(m), a[2].subs(m)}; }
 
 Mat3 Mat3::identity() { return diagonal(1, 1, 1); }

@@ -28,6 +28,12 @@ Vec3 operator*(const Vec3& a, const ex& s);
 Vec3 operator/(const Vec3& a, const ex& s);
 ex dot(const Vec3& a, const Vec3& b);
 Vec3 cross(const Vec3& a, const Vec3& b);
+// d e / d s, the expression e.diff(s) gives, without GiNaC's walk through what does not
+// contain s: diff differentiates every term of a sum (and every factor of each term),
+// though most terms of a velocity or a constraint contain only a few of the coordinates
+// and speeds. A sum is differentiated as the sum of its terms that contain s (the others'
+// derivatives are the zeros that diff drops), anything without s is 0.
+ex derivative(const ex& e, const GiNaC::symbol& s);
 Vec3 diff(const Vec3& a, const GiNaC::symbol& s);
 Vec3 subs(const Vec3& a, const GiNaC::exmap& m);
 

@@ -20,6 +20,7 @@ add_library(bikegen_generator STATIC
   codegen/expr_graph.cpp
   codegen/c_printer.cpp
   codegen/kernel.cpp
+  codegen/parameter_terms.cpp
   codegen/emitter.cpp
   tyre/contact_geometry.cpp
   tyre/knife_edge.cpp

@@ -56,7 +56,12 @@ foreach(m ${BIKEDYN_MODELS})
     if(k MATCHES "_nonzeros$")
       continue()
     endif()
-    string(APPEND entries "        generated_kernel(\"${k}\", &M::${k}),\n")
+    # parameter_terms(p, terms) is not a kernel of the state: the suites call it to fill the
+    # terms every other kernel reads (support/finite_differences.hpp, KernelPoint::terms).
+    if(k STREQUAL "parameter_terms")
+      continue()
+    endif()
+    string(APPEND entries "        generated_kernel<M>(\"${k}\", &M::${k}),\n")
   endforeach()
   list(APPEND BIKEDYN_MODEL_LIBS bikedyn_model_${m})
   list(APPEND types ${type})

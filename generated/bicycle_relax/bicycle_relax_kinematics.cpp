@@ -7,11 +7,12 @@
  * Operations: 66 (25 add, 41 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 11 temporaries. */
 int bicycle_relax_kinematics(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* qdot) {
+    const double* inputs, const double* p, const double* terms, double* qdot) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_qw = q[3];
   const double q_qx = q[4];
   const double q_qy = q[5];

@@ -9,11 +9,12 @@ const int bicycle_relax_kinematics_jac_q_jac_rowind[] = { 0, 1, 2, 4, 5, 6, 0, 1
  * Operations: 55 (18 add, 33 mul, 0 div, 4 neg, 0 call,
  * 0 branch); 25 temporaries. */
 int bicycle_relax_kinematics_jac_q(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_qw = q[3];
   const double q_qx = q[4];
   const double q_qy = q[5];
@@ -84,8 +85,8 @@ int bicycle_relax_kinematics_jac_q(double t, const double* q, const double* u, c
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int bicycle_relax_kinematics_jac_q_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   if (jac)
     for (int i = 0; i < 100; ++i) jac[i] = 0.0;
-  return bicycle_relax_kinematics_jac_q(t, q, u, z, inputs, p, jac);
+  return bicycle_relax_kinematics_jac_q(t, q, u, z, inputs, p, terms, jac);
 }

@@ -9,13 +9,14 @@ const int motorcycle_relaxation_jac_inputs_jac_rowind[] = { 0 };
  * Operations: 0 (0 add, 0 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 0 temporaries. */
 int motorcycle_relaxation_jac_inputs(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)q;
   (void)u;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
 
 
 
@@ -28,8 +29,8 @@ int motorcycle_relaxation_jac_inputs(double t, const double* q, const double* u,
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int motorcycle_relaxation_jac_inputs_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   if (jac)
     for (int i = 0; i < 16; ++i) jac[i] = 0.0;
-  return motorcycle_relaxation_jac_inputs(t, q, u, z, inputs, p, jac);
+  return motorcycle_relaxation_jac_inputs(t, q, u, z, inputs, p, terms, jac);
 }

@@ -9,13 +9,14 @@ const int wheel_relax_mass_matrix_times_jac_q_jac_rowind[] = { 0 };
  * Operations: 0 (0 add, 0 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 0 temporaries. */
 int wheel_relax_mass_matrix_times_jac_q(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, const double* a, double* jac) {
+    const double* inputs, const double* p, const double* terms, const double* a, double* jac) {
   (void)t;
   (void)q;
   (void)u;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   (void)a;
 
 
@@ -29,8 +30,8 @@ int wheel_relax_mass_matrix_times_jac_q(double t, const double* q, const double*
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int wheel_relax_mass_matrix_times_jac_q_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, const double* a, double* jac) {
+    const double* inputs, const double* p, const double* terms, const double* a, double* jac) {
   if (jac)
     for (int i = 0; i < 42; ++i) jac[i] = 0.0;
-  return wheel_relax_mass_matrix_times_jac_q(t, q, u, z, inputs, p, a, jac);
+  return wheel_relax_mass_matrix_times_jac_q(t, q, u, z, inputs, p, terms, a, jac);
 }

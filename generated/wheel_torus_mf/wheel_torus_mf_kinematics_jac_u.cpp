@@ -9,12 +9,13 @@ const int wheel_torus_mf_kinematics_jac_u_jac_rowind[] = { 0, 1, 2, 3, 4, 5, 6, 
  * Operations: 7 (0 add, 7 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 4 temporaries. */
 int wheel_torus_mf_kinematics_jac_u(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)u;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_qw = q[3];
   const double q_qx = q[4];
   const double q_qy = q[5];
@@ -49,8 +50,8 @@ int wheel_torus_mf_kinematics_jac_u(double t, const double* q, const double* u, 
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int wheel_torus_mf_kinematics_jac_u_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   if (jac)
     for (int i = 0; i < 42; ++i) jac[i] = 0.0;
-  return wheel_torus_mf_kinematics_jac_u(t, q, u, z, inputs, p, jac);
+  return wheel_torus_mf_kinematics_jac_u(t, q, u, z, inputs, p, terms, jac);
 }

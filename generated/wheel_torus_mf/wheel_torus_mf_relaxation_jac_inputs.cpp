@@ -7,13 +7,14 @@
  * Operations: 0 (0 add, 0 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 0 temporaries. */
 int wheel_torus_mf_relaxation_jac_inputs(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)q;
   (void)u;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
 
 
 

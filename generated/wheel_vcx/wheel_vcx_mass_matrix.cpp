@@ -7,12 +7,13 @@
  * Operations: 0 (0 add, 0 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 0 temporaries. */
 int wheel_vcx_mass_matrix(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* mass_matrix) {
+    const double* inputs, const double* p, const double* terms, double* mass_matrix) {
   (void)t;
   (void)q;
   (void)u;
   (void)z;
   (void)inputs;
+  (void)terms;
   const double p_m = p[0];
   const double p_Ixx = p[1];
   const double p_Iyy = p[2];

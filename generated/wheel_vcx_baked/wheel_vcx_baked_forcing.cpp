@@ -7,11 +7,12 @@
  * Operations: 263 (79 add, 174 mul, 3 div, 2 neg, 4 call,
  * 1 branch); 68 temporaries. */
 int wheel_vcx_baked_forcing(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* forcing) {
+    const double* inputs, const double* p, const double* terms, double* forcing) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_z = q[2];
   const double q_qw = q[3];
   const double q_qx = q[4];

@@ -9,11 +9,12 @@ const int wheel_vcx_baked_forcing_jac_q_u_z_jac_rowind[] = { 2, 3, 5, 0, 1, 2, 3
  * Operations: 2111 (750 add, 1330 mul, 6 div, 17 neg, 5 call,
  * 3 branch); 482 temporaries. */
 int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_z = q[2];
   const double q_qw = q[3];
   const double q_qx = q[4];
@@ -575,8 +576,8 @@ int wheel_vcx_baked_forcing_jac_q_u_z(double t, const double* q, const double* u
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int wheel_vcx_baked_forcing_jac_q_u_z_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   if (jac)
     for (int i = 0; i < 78; ++i) jac[i] = 0.0;
-  return wheel_vcx_baked_forcing_jac_q_u_z(t, q, u, z, inputs, p, jac);
+  return wheel_vcx_baked_forcing_jac_q_u_z(t, q, u, z, inputs, p, terms, jac);
 }

@@ -9,12 +9,13 @@ const int wheel_vcx_baked_kinematics_jac_q_jac_rowind[] = { 4, 5, 6, 3, 5, 6, 3,
  * Operations: 6 (0 add, 6 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 6 temporaries. */
 int wheel_vcx_baked_kinematics_jac_q(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   (void)t;
   (void)q;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double u_wx = u[3];
   const double u_wy = u[4];
   const double u_wz = u[5];
@@ -47,8 +48,8 @@ int wheel_vcx_baked_kinematics_jac_q(double t, const double* q, const double* u,
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int wheel_vcx_baked_kinematics_jac_q_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* jac) {
+    const double* inputs, const double* p, const double* terms, double* jac) {
   if (jac)
     for (int i = 0; i < 49; ++i) jac[i] = 0.0;
-  return wheel_vcx_baked_kinematics_jac_q(t, q, u, z, inputs, p, jac);
+  return wheel_vcx_baked_kinematics_jac_q(t, q, u, z, inputs, p, terms, jac);
 }

@@ -7,11 +7,12 @@
  * Operations: 241 (73 add, 154 mul, 3 div, 4 neg, 6 call,
  * 1 branch); 63 temporaries. */
 int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* y) {
+    const double* inputs, const double* p, const double* terms, double* y) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   const double q_x = q[0];
   const double q_y = q[1];
   const double q_z = q[2];

@@ -7,13 +7,14 @@
  * Operations: 0 (0 add, 0 mul, 0 div, 0 neg, 0 call,
  * 0 branch); 0 temporaries. */
 int wheel_vcx_baked_relaxation(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* zdot) {
+    const double* inputs, const double* p, const double* terms, double* zdot) {
   (void)t;
   (void)q;
   (void)u;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
 
 
 

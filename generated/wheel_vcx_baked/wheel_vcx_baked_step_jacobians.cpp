@@ -15,11 +15,12 @@ const int wheel_vcx_baked_step_jacobians_mass_matrix_times_jac_q_rowind[] = { 0 
  * Operations: 2123 (750 add, 1342 mul, 6 div, 17 neg, 5 call,
  * 3 branch); 493 temporaries. */
 int wheel_vcx_baked_step_jacobians(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q) {
+    const double* inputs, const double* p, const double* terms, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q) {
   (void)t;
   (void)z;
   (void)inputs;
   (void)p;
+  (void)terms;
   (void)a;
   const double q_z = q[2];
   const double q_qw = q[3];
@@ -644,7 +645,7 @@ int wheel_vcx_baked_step_jacobians(double t, const double* q, const double* u, c
 
 /* The same, every entry written: the structural zeros first, then the kernel. */
 int wheel_vcx_baked_step_jacobians_dense(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q) {
+    const double* inputs, const double* p, const double* terms, const double* a, double* kinematics_jac_q, double* kinematics_jac_u, double* forcing_jac, double* relaxation_jac, double* mass_matrix_times_jac_q) {
   if (kinematics_jac_q)
     for (int i = 0; i < 49; ++i) kinematics_jac_q[i] = 0.0;
   if (kinematics_jac_u)
@@ -655,5 +656,5 @@ int wheel_vcx_baked_step_jacobians_dense(double t, const double* q, const double
     for (int i = 0; i < 0; ++i) relaxation_jac[i] = 0.0;
   if (mass_matrix_times_jac_q)
     for (int i = 0; i < 42; ++i) mass_matrix_times_jac_q[i] = 0.0;
-  return wheel_vcx_baked_step_jacobians(t, q, u, z, inputs, p, a, kinematics_jac_q, kinematics_jac_u, forcing_jac, relaxation_jac, mass_matrix_times_jac_q);
+  return wheel_vcx_baked_step_jacobians(t, q, u, z, inputs, p, terms, a, kinematics_jac_q, kinematics_jac_u, forcing_jac, relaxation_jac, mass_matrix_times_jac_q);
 }

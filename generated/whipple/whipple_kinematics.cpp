@@ -7,10 +7,11 @@
  * Operations: 8 (1 add, 3 mul, 0 div, 2 neg, 2 call,
  * 0 branch); 1 temporaries. */
 int whipple_kinematics(double t, const double* q, const double* u, const double* z,
-    const double* inputs, const double* p, double* qdot) {
+    const double* inputs, const double* p, const double* terms, double* qdot) {
   (void)t;
   (void)z;
   (void)inputs;
+  (void)terms;
   const double q_yaw = q[2];
   const double u_roll_rate = u[0];
   const double u_rear_wheel_rate = u[1];

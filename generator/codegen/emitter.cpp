@@ -799,6 +799,13 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
   common.set("nz", std::to_string(r.size(SymbolKind::kState)));
   common.set("ninputs", std::to_string(r.size(SymbolKind::kInput)));
   common.set("np", std::to_string(r.size(SymbolKind::kParameter)));
+  int nterms = -1;
+  for (const auto& gk : kernels)
+    if (gk.spec.parameter_terms) nterms = gk.spec.arrays.at(0).rows;
+  if (nterms < 0) throw std::logic_error("model " + prefix + ": no parameter-terms kernel");
+  common.set("nterms", std::to_string(nterms));
+  // C has no empty arrays: a buffer of the terms holds at least one double.
+  common.set("nterms_storage", std::to_string(std::max(nterms, 1)));
   common.set("nout", std::to_string(m.outputs.size()));
   common.set("nquat", std::to_string(m.quaternions.size()));
   data quats = list();
@@ -897,6 +904,7 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
     k.set("name", spec.name);
     k.set("description", comment_safe(spec.description));
     k.set("multiplier", spec.takes_multiplier);
+    k.set("hot", !spec.parameter_terms);
     k.set("ops", std::to_string(gk.code.ops.total()));
     k.set("add", std::to_string(gk.code.ops.add));
     k.set("mul", std::to_string(gk.code.ops.mul));
@@ -963,13 +971,22 @@ EmittedModel emit_model(const ModelDefinition& m, const std::string& prefix,
 
     data unused = list();
     std::set<std::string> used(gk.used_arguments.begin(), gk.used_arguments.end());
-    std::vector<std::string> all{"t", "q", "u", "z", "inputs", "p"};
+    std::vector<std::string> all{"p"};
+    if (!spec.parameter_terms) all = {"t", "q", "u", "z", "inputs", "p", "terms"};
     if (spec.takes_multiplier) all.push_back("a");
     for (const auto& a : all)
       if (!used.count(a)) unused << data(a);
     data aliases = list();
     for (int id : gk.code.used_symbols) {
       if (id < 0) continue;  // time is the argument t itself
+      if (is_parameter_term(id)) {
+        data al;
+        al.set("alias", "pt" + std::to_string(id - kParameterTermBase));
+        al.set("argument", std::string("terms"));
+        al.set("index", std::to_string(id - kParameterTermBase));
+        aliases << al;
+        continue;
+      }
       const auto kind = static_cast<SymbolKind>(id >> 20);
       const SymbolInfo& s = r.of(kind)[id & ((1 << 20) - 1)];
       data al;

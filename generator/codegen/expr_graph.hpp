@@ -60,6 +60,9 @@ struct ResolvedSymbol {
 using SymbolResolver = std::function<ResolvedSymbol(const GiNaC::ex& symbol)>;
 
 class ExprGraph {
+  // Rewrites an optimised graph in place (hoisting parameter-only terms after CSE).
+  friend class ParameterTerms;
+
  public:
   explicit ExprGraph(SymbolResolver resolver);
 

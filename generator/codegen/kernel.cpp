@@ -1,6 +1,9 @@
 #include "codegen/kernel.hpp"
 
+#include "codegen/parameter_terms.hpp"
+
 #include <chrono>
+#include <optional>
 #include <unordered_map>
 #include <set>
 #include <stdexcept>
@@ -71,6 +74,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
 
   const auto symbol_name = [&](int id) -> std::string {
     if (id == -1) return "t";
+    if (is_parameter_term(id)) return "pt" + std::to_string(id - kParameterTermBase);
     return symbol_alias(info_of(id));
   };
 
@@ -82,6 +86,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     std::vector<int> entries;   // column-major, in the chosen mode
     std::string trial_array;    // the array name its trial was printed with
     PrintedKernel trial;        // the chosen mode's code, alone
+    std::optional<ExprGraph> trial_graph;  // and its optimised graph, before hoisting
   };
   std::vector<Jacobian> jacobians;
   std::map<std::pair<std::vector<int>, std::vector<int>>, std::size_t> jacobian_of;
@@ -163,22 +168,33 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     const std::vector<int> reverse =
         bake(model.simplify_identities(model.jacobian(j.f, j.vars, ExprGraph::JacobianMode::kReverse)));
     const std::vector<OutputArray> layout{{j.trial_array, 0, static_cast<int>(forward.size()), true}};
-    auto trial = [&](const std::vector<int>& entries) {
-      ExprGraph g = model.extract(entries);
-      g.optimise();
-      return print_c(g, layout, symbol_name);
+    auto trial = [&](const std::vector<int>& entries, std::optional<ExprGraph>& g) {
+      g.emplace(model.extract(entries));
+      g->optimise();
+      return print_c(*g, layout, symbol_name);
     };
+    std::optional<ExprGraph> reverse_graph;
     j.entries = forward;
-    j.trial = trial(forward);
+    j.trial = trial(forward, j.trial_graph);
     if (reverse != forward) {
-      PrintedKernel r = trial(reverse);
+      PrintedKernel r = trial(reverse, reverse_graph);
       if (r.ops.total() < j.trial.ops.total()) {
         j.entries = reverse;
         j.trial = std::move(r);
+        j.trial_graph = std::move(reverse_graph);
       }
     }
   }
 
+  // Parameter-only terms (issue 9, point 3), hoisted from each kernel's optimised graph
+  // into one table for the model (codegen/parameter_terms.hpp); none when every parameter
+  // is baked. The kernels are printed once the table is numbered.
+  const auto is_parameter = [](int id) {
+    return id >= 0 && id / kKindStride == static_cast<int>(SymbolKind::kParameter);
+  };
+  ParameterTerms hoisting(resolve, is_parameter, kParameterTermBase);
+  std::vector<std::optional<ExprGraph>> graphs(specs.size());
+  std::vector<double> seconds(specs.size(), 0.0);
   std::vector<GeneratedKernel> out;
   for (std::size_t k = 0; k < specs.size(); ++k) {
     auto start = std::chrono::steady_clock::now();
@@ -197,20 +213,76 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     gk.digest = digest;
     const bool alone = arrays[k].size() == 1 && arrays[k][0].jacobian >= 0 &&
                        jacobians[arrays[k][0].jacobian].trial_array == specs[k].arrays[0].name;
-    if (alone) {
+    if (alone && baked) {
       gk.code = jacobians[arrays[k][0].jacobian].trial;
     } else {
-      ExprGraph g = model.extract(roots);
-      g.optimise();
-      gk.code = print_c(g, layouts[k], symbol_name);
+      // A kernel that is one Jacobian alone starts from its trial's optimised graph (the
+      // trial was printed without terms).
+      if (alone) {
+        graphs[k].emplace(*jacobians[arrays[k][0].jacobian].trial_graph);
+      } else {
+        graphs[k].emplace(model.extract(roots));
+        graphs[k]->optimise();
+      }
+      if (!baked) hoisting.hoist(*graphs[k]);
     }
+    seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.push_back(std::move(gk));
+  }
+  std::vector<ExprGraph*> hoisted;
+  for (auto& g : graphs)
+    if (g) hoisted.push_back(&*g);
+  const std::vector<int> terms = hoisting.number_terms(hoisted);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    auto start = std::chrono::steady_clock::now();
+    GeneratedKernel& gk = out[k];
+    if (graphs[k]) gk.code = print_c(*graphs[k], layouts[k], symbol_name);
+    graphs[k].reset();
+    // The code depends on the numbers of the terms it reads, too.
+    for (int id : gk.code.used_symbols)
+      if (is_parameter_term(id))
+        gk.digest = fingerprint_mix(fingerprint_mix(gk.digest, static_cast<std::uint64_t>(id)),
+                                    hoisting.graph().node(terms.at(id - kParameterTermBase)).fingerprint);
     std::set<std::string> used;
     for (int id : gk.code.used_symbols) {
       if (id == -1) used.insert("t");
+      else if (is_parameter_term(id)) used.insert("terms");
       else used.insert(symbol_argument(info_of(id).kind));
     }
-    for (const char* a : {"t", "q", "u", "z", "inputs", "p", "a"})
+    for (const char* a : {"t", "q", "u", "z", "inputs", "p", "terms", "a"})
       if (used.count(a)) gk.used_arguments.push_back(a);
+    gk.seconds = seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  // The parameter-terms kernel last, so that out[k] stays the kernel of specs[k].
+  {
+    auto start = std::chrono::steady_clock::now();
+    GeneratedKernel gk;
+    gk.spec.name = "parameter_terms";
+    gk.spec.description =
+        "Subexpressions of the kernels that depend on parameters only, computed once per parameter set: "
+        "the `terms` argument of every other kernel of the model";
+    gk.spec.parameter_terms = true;
+    KernelArray arr;
+    arr.name = "terms";
+    arr.description = "the parameter terms";
+    arr.rows = static_cast<int>(terms.size());
+    gk.spec.arrays.push_back(arr);
+    std::uint64_t digest = fingerprint_mix(0, gk.spec.name + "\n" + gk.spec.description);
+    for (int r : terms) digest = fingerprint_mix(digest, hoisting.graph().node(r).fingerprint);
+    gk.digest = digest;
+    const std::vector<OutputArray> layout{{arr.name, 0, arr.rows, false}};
+    if (terms.empty()) {
+      gk.code.assignments.emplace_back();
+      gk.code.stored.emplace_back();
+    } else {
+      ExprGraph g = hoisting.graph().extract(terms);
+      g.optimise();
+      gk.code = print_c(g, layout, symbol_name);
+    }
+    for (int id : gk.code.used_symbols)
+      if (id == -1 || is_parameter_term(id) || info_of(id).kind != SymbolKind::kParameter)
+        throw std::logic_error("parameter terms: a term depends on something other than parameters");
+    if (!gk.code.used_symbols.empty()) gk.used_arguments.push_back("p");
     gk.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.push_back(std::move(gk));
   }

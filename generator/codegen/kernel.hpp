@@ -35,7 +35,10 @@ struct KernelSpec {
   std::string name;  // without the model prefix, e.g. "forcing_jac_q_u_z"
   std::string description;
   std::vector<KernelArray> arrays;
-  bool takes_multiplier = false;  // extra `const double* a` argument after p
+  bool takes_multiplier = false;  // extra `const double* a` argument after p (and terms)
+  // The model's parameter-terms kernel, `int <m>_parameter_terms(const double* p, double* terms)`,
+  // which generate_kernels adds itself (first) with one array, "terms".
+  bool parameter_terms = false;
   // Outputs a caller may pass as NULL (all arrays when there are several).
   bool optional_outputs() const { return arrays.size() > 1; }
 };
@@ -43,7 +46,7 @@ struct KernelSpec {
 struct GeneratedKernel {
   KernelSpec spec;
   PrintedKernel code;
-  std::vector<std::string> used_arguments;  // of t, q, u, z, inputs, p, a
+  std::vector<std::string> used_arguments;  // of t, q, u, z, inputs, p, terms, a
   double seconds = 0.0;                     // time spent in CSE and printing
   int extracted_pairs = 0;
   // Digest of the expressions the kernel computes (their graph fingerprints, before CSE)
@@ -51,7 +54,10 @@ struct GeneratedKernel {
   std::uint64_t digest = 0;
 };
 
-// The kernels of one model from one shared expression graph: every expression is
+// The kernels of one model from one shared expression graph: one kernel per spec, in
+// order, which reads the parameter terms it uses from `terms`, then the model's
+// parameter-terms kernel (its subexpressions that depend on parameters only, computed
+// once per parameter set; no terms when every parameter is baked). Every expression is
 // converted once, every Jacobian is formed once on the graph (so a fused kernel and the
 // kernel of one of its Jacobians share it), then each kernel is cut out of the graph, run
 // through CSE and printed on its own. Symbols are read through `reg`. With `baked`, every
@@ -62,6 +68,13 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
 // One kernel alone (generate_kernels of one spec).
 GeneratedKernel generate_kernel(const KernelSpec& spec, const SymbolRegistry& reg,
                                 const std::map<std::string, double>* baked = nullptr);
+
+// Parameter-only terms (ExprGraph::hoist_parameter_terms): term k of a model appears in
+// its hot kernels as the symbol id kParameterTermBase + k, read from the kernel argument
+// `const double* terms` (after p) into the local alias pt<k>. The ids lie above every
+// SymbolKind's range (kind * 2^20 + index).
+constexpr int kParameterTermBase = 32 << 20;
+inline bool is_parameter_term(int id) { return id >= kParameterTermBase; }
 
 // C spelling of a symbol's local alias, e.g. q_x, p_mR, t.
 std::string symbol_alias(const SymbolInfo& s);

@@ -175,8 +175,10 @@ static fmu_status compute_head(fmu_instance* f, const char* function) {
   if (f->head_valid) return FMU_OK;
   if (compute_rates(f, function)) return FMU_ERROR;
   const double* x = f->st.x;
+  /* compute_rates went through the stepper, which brought its parameter terms up to date
+     with st.p (see "Parameter terms" in the model's header): the head motion reads them. */
   const int status = fmu_head_motion(f->st.t, x, x + FMU_NQ, x + FMU_NQ + FMU_NU, f->inputs, f->st.p,
-                                     f->xdot + FMU_NQ, f->head);
+                                     f->st.terms_, f->xdot + FMU_NQ, f->head);
   if (status != 0)
     return fmu_error(f, "%s: the head motion at t = %.17g failed: %s (status %d)", function, f->st.t,
                      stepper_problem(status), status);

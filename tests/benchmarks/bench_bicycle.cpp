@@ -34,9 +34,12 @@ BikeSim::State perturbed_state() {
 void BM_DynamicsKernel(benchmark::State& st) {
   const auto x = perturbed_state();
   double M[Bike::kNu * Bike::kNu], f[Bike::kNu], in[Bike::kNinputs] = {0};
+  // The parameter terms once, as the system computes them once per parameter set.
+  double terms[Bike::kNtermsStorage];
+  Bike::parameter_terms(sim().parameters().data(), terms);
   for (auto _ : st) {
     Bike::dynamics(0, x.data(), x.data() + Bike::kNq, x.data() + Bike::kNq + Bike::kNu, in,
-                   sim().parameters().data(), M, f);
+                   sim().parameters().data(), terms, M, f);
     benchmark::DoNotOptimize(f);
   }
 }

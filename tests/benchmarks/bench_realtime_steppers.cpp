@@ -78,11 +78,11 @@ int main(int argc, char** argv) {
       st_c = bicycle_relax_stepper_step(c.get(), 1e-3, in);
       const auto t2 = Clock::now();
       const double* x = c->x;
-      int sk = Bike::step_terms(c->t, x, x + nq, x + nq + nu, in, c->p, M, f, qd, zd);
-      sk |= Bike::step_jacobians_nonzeros(c->t, x, x + nq, x + nq + nu, in, c->p, f, jac, jac + nq * nq,
+      int sk = Bike::step_terms(c->t, x, x + nq, x + nq + nu, in, c->p, c->terms_, M, f, qd, zd);
+      sk |= Bike::step_jacobians_nonzeros(c->t, x, x + nq, x + nq + nu, in, c->p, c->terms_, f, jac, jac + nq * nq,
                                           jac + nq * nq + nq * nu, jac + nq * nq + nq * nu + nu * nx,
                                           jac + nq * nq + nq * nu + nu * nx + nz * nx);
-      sk |= Bike::step_terms(c->t, x, x + nq, x + nq + nu, in, c->p, M, f, qd, zd);
+      sk |= Bike::step_terms(c->t, x, x + nq, x + nq + nu, in, c->p, c->terms_, M, f, qd, zd);
       const auto t3 = Clock::now();
       if (sk) {
         std::printf("kernels failed at step %d\n", n);

@@ -19,7 +19,7 @@ namespace {
 constexpr int kNq = Bike::kNq, kNu = Bike::kNu, kNz = Bike::kNz, kN = kNq + kNu + kNz;
 
 struct Point {
-  std::vector<double> x, p, a, in;
+  std::vector<double> x, p, terms, a, in;
 };
 
 const Point& point() {
@@ -32,6 +32,7 @@ const Point& point() {
     s[ModelInfo<Bike>::state("alphaF")] = 0.01;
     r.x.assign(s.data(), s.data() + kN);
     r.p.assign(sys.parameters().data(), sys.parameters().data() + Bike::kNp);
+    r.terms.assign(sys.terms(), sys.terms() + Bike::kNtermsStorage);
     r.a.assign(kNu, 0.1);
     r.in.assign(Bike::kNinputs > 0 ? Bike::kNinputs : 1, 0.0);
     return r;
@@ -52,10 +53,11 @@ void BM_StepJacobians(benchmark::State& st) {
   Outputs o;
   const double* x = pt.x.data();
   for (auto _ : st) {
-    const int s = kDense ? Bike::step_jacobians(0, x, x + kNq, x + kNq + kNu, pt.in.data(), pt.p.data(), pt.a.data(),
+    const int s = kDense ? Bike::step_jacobians(0, x, x + kNq, x + kNq + kNu, pt.in.data(), pt.p.data(), pt.terms.data(),
+                                                pt.a.data(),
                                                 o.kq.data(), o.ku.data(), o.fx.data(), o.gx.data(), o.maq.data())
                          : Bike::step_jacobians_nonzeros(0, x, x + kNq, x + kNq + kNu, pt.in.data(), pt.p.data(),
-                                                         pt.a.data(), o.kq.data(), o.ku.data(), o.fx.data(),
+                                                         pt.terms.data(), pt.a.data(), o.kq.data(), o.ku.data(), o.fx.data(),
                                                          o.gx.data(), o.maq.data());
     benchmark::DoNotOptimize(s);
     benchmark::ClobberMemory();

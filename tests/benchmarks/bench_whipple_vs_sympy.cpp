@@ -48,8 +48,8 @@ Timing generate_once(const std::filesystem::path& templates, const std::filesyst
   const auto specs = standard_kernels(def);
   t.derive = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  std::vector<codegen::GeneratedKernel> kernels;
-  for (const auto& s : specs) kernels.push_back(codegen::generate_kernel(s, *def.symbols));
+  // All kernels from one graph, as bikegen makes them (one table of parameter terms).
+  std::vector<codegen::GeneratedKernel> kernels = codegen::generate_kernels(specs, *def.symbols);
   t.cse = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   codegen::emit_model(def, def.name, kernels, kernels, {}, "runtime vector p", {templates, dir});

@@ -599,6 +599,63 @@ static int run_checks(const char* dir2, const char* dir3, const char* reference)
     a2.free_instance(c);
   }
 
+  /* 1b. Tunable parameters set with fmi2SetReal in Step Mode take effect at the next step
+   * exactly as in a native stepper initialised with them (the kernels' parameter terms follow
+   * the parameters): after 100 steps every tunable parameter is changed by 1 %, then 100 more
+   * steps against a fresh stepper with the changed parameters from the state after step 100,
+   * bit for bit; and the change does change the steps. */
+  if (FMU_PARAMETERS_SETTABLE && n >= 200) {
+    const unsigned char tun[FMU_NP] = FMU_P_TUNABLE_INIT;
+    int ntun = 0;
+    for (int i = 0; i < FMU_NP; ++i) ntun += tun[i] != 0;
+    scenario quiet = sc;
+    quiet.n_samples = 0;
+    double ignore;
+    fmu_stepper before;
+    fmu_stepper_init(&before, sc.p);
+    CHECK(fmu_stepper_reset(&before, 0.0, sc.x0) == 0, "native reset");
+    for (int k = 0; k < 100; ++k) {
+      double in[FMU_NINPUTS_ALLOC];
+      inputs_at(&sc, k * h + 0.5 * h, in);
+      CHECK(fmu_stepper_step(&before, h, in) == 0, "native step %d", k);
+    }
+    c = start2(&a2, &f2, &v2, &sc, fmi2CoSimulation, 1e-3);
+    CHECK(c && cs2_run(&a2, c, &v2, &quiet, h, 100, fmu, &ignore), "FMI 2.0 CS, 100 steps before the change");
+    CHECK(max_abs_diff(fmu + (size_t)99 * FMU_NX, before.x, FMU_NX) == 0.0, "the state after 100 steps");
+    if (c && ntun > 0) {
+      double p1[FMU_NP];
+      memcpy(p1, sc.p, sizeof p1);
+      for (int i = 0; i < FMU_NP; ++i)
+        if (tun[i]) {
+          const unsigned vr = FMU_VR_P + i;
+          p1[i] = p1[i] != 0.0 ? 1.01 * p1[i] : 1e-3;
+          CHECK(a2.set_real(c, &vr, 1, &p1[i]) == fmi2OK, "fmi2SetReal of the tunable %s", fmu_p_names[i]);
+        }
+      fmu_stepper fresh = before, unchanged = before;
+      fmu_stepper_init(&fresh, p1);
+      fresh.t = before.t;
+      memcpy(fresh.x, before.x, sizeof fresh.x);
+      double worst = 0.0, change = 0.0, xf[FMU_NX];
+      for (int k = 100; k < 200; ++k) {
+        double in[FMU_NINPUTS_ALLOC];
+        inputs_at(&sc, k * h + 0.5 * h, in);
+        if (FMU_NINPUTS > 0) a2.set_real(c, v2.in, FMU_NINPUTS, in);
+        CHECK(a2.do_step(c, k * h, h, fmi2True) == fmi2OK, "FMI 2.0 CS step %d after the change", k);
+        a2.get_real(c, v2.x, FMU_NX, xf);
+        CHECK(fmu_stepper_step(&fresh, h, in) == 0 && fmu_stepper_step(&unchanged, h, in) == 0, "native step %d", k);
+        worst = fmax(worst, max_abs_diff(xf, fresh.x, FMU_NX));
+        change = fmax(change, max_abs_diff(fresh.x, unchanged.x, FMU_NX));
+      }
+      printf("FMI 2.0 CS, %d tunable parameters changed by 1 %% in Step Mode: 100 steps differ from a fresh native "
+             "stepper with them by %.3g (from the unchanged parameters by %.3g)\n",
+             ntun, worst, change);
+      CHECK(worst == 0.0, "steps after fmi2SetReal of the tunable parameters differ from a fresh stepper by %.3g",
+            worst);
+      CHECK(change > 0.0, "changing the tunable parameters changed nothing");
+    }
+    if (c) a2.free_instance(c);
+  }
+
   /* 2. Communication steps of 10 ms taken as 10 substeps of 1 ms: the native stepper with
    * the same inputs held over each 10 ms, to round-off (h = 10 ms / 10 may differ from 1 ms
    * in its last bit). */

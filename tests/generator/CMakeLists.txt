@@ -4,6 +4,7 @@
 bikedyn_test(test_codegen SOURCES test_codegen.cpp LIBS bikegen_lib)
 # Derivatives on the expression graph against GiNaC's diff (issue 9).
 bikedyn_test(test_graph_derivatives SOURCES test_graph_derivatives.cpp LIBS bikegen_lib)
+bikedyn_test(test_parameter_terms_hoisting SOURCES test_parameter_terms.cpp LIBS bikegen_lib)
 # The toroidal contact geometry of the motorcycle tyre (issue 11, point 1).
 bikedyn_test(test_toroidal_contact SOURCES test_toroidal_contact.cpp LIBS bikegen_lib)
 bikedyn_test(test_magic_formula SOURCES test_magic_formula.cpp LIBS bikegen_lib)

@@ -323,7 +323,9 @@ TEST(OpCounts, WheelKernelsCountWhatTheyPrint) {
     using Baked = const std::map<std::string, double>*;
     for (Baked baked : {Baked{nullptr}, Baked{&def.baked_parameters}}) {
       const auto kernels = bikegen::codegen::generate_kernels(specs, *def.symbols, baked);
-      ASSERT_EQ(kernels.size(), specs.size());
+      // One kernel per spec, then the parameter-terms kernel.
+      ASSERT_EQ(kernels.size(), specs.size() + 1);
+      EXPECT_TRUE(kernels.back().spec.parameter_terms);
       for (const auto& k : kernels)
         expect_counts(count_text(code_of(k.code)), k.code.ops,
                       std::string(model) + " " + k.spec.name + (baked ? " (baked)" : ""));
@@ -379,7 +381,8 @@ TEST(GraphJacobians, AKernelOfOneJacobianIsThatJacobiansCode) {
   specs.push_back(copy);
   const auto kernels = bikegen::codegen::generate_kernels(specs, *def.symbols);
   const auto& a = kernels[static_cast<std::size_t>(own - specs.begin())];
-  const auto& b = kernels.back();
+  const auto& b = kernels[specs.size() - 1];  // (the parameter-terms kernel comes after it)
+  EXPECT_EQ(b.spec.name, "forcing_jac_again");
   EXPECT_EQ(code_of(a.code), code_of(b.code));
   EXPECT_GT(a.code.ops.total(), 100);
 }

@@ -8,6 +8,11 @@ bikedyn_test(test_realtime SOURCES test_realtime.cpp ${support}/allocation_count
 # The generated plain-C stepper of every unconstrained model against the C++ one (issue 10).
 bikedyn_test(test_c_stepper SOURCES test_c_stepper.cpp LIBS bikedyn_runtime bikedyn_models)
 
+# The parameter terms (issue 9, point 3) never stale: every path that changes parameters
+# (OdeSystem and ConstrainedSystem set_parameters, the C stepper's s->p) against fresh systems.
+bikedyn_test(test_parameter_terms SOURCES test_parameter_terms.cpp
+             LIBS bikedyn_runtime bikedyn_model_bicycle_relax bikedyn_model_whipple)
+
 # Parameter and tyre files.
 bikedyn_test(test_parameters SOURCES test_parameters.cpp LIBS bikedyn_runtime)
 target_compile_definitions(test_parameters PRIVATE BIKEDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/runtime/data"

@@ -6,6 +6,7 @@
 
 #include "finite_differences.hpp"
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -25,29 +26,37 @@ struct GeneratedKernel {
 template <class... Out>
 using OnlyOutputs = std::enable_if_t<(std::is_same_v<Out, double*> && ...), int>;
 
-template <class F, std::size_t... I>
+// Every call computes the model's parameter terms from x.p first (the kernels read them
+// through `terms`), so a point whose p is changed is evaluated with its own terms.
+template <class Model, class F, std::size_t... I>
 int call_outputs(F f, const KernelPoint& x, double* const* o, std::index_sequence<I...>) {
-  return f(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), o[I]...);
+  std::array<double, Model::kNtermsStorage> terms{};
+  Model::parameter_terms(x.p.data(), terms.data());
+  return f(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), terms.data(), o[I]...);
 }
-template <class F, std::size_t... I>
+template <class Model, class F, std::size_t... I>
 int call_a_outputs(F f, const KernelPoint& x, double* const* o, std::index_sequence<I...>) {
-  return f(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), x.a.data(), o[I]...);
+  std::array<double, Model::kNtermsStorage> terms{};
+  Model::parameter_terms(x.p.data(), terms.data());
+  return f(x.t, x.q.data(), x.u.data(), x.z.data(), x.inputs.data(), x.p.data(), terms.data(), x.a.data(),
+           o[I]...);
 }
 
-// The fixed argument order of every kernel (CONVENTIONS.md): t, q, u, z, inputs, p, then
-// the outputs; a kernel that takes a has it after p.
-template <class... Out, OnlyOutputs<Out...> = 0>
-GeneratedKernel generated_kernel(const char* name, int (*f)(double, const double*, const double*, const double*,
-                                                            const double*, const double*, Out...)) {
-  return {name, static_cast<int>(sizeof...(Out)), false, [f](const KernelPoint& x, double* const* o) {
-            return call_outputs(f, x, o, std::index_sequence_for<Out...>{});
-          }};
-}
-template <class... Out, OnlyOutputs<Out...> = 0>
+// The fixed argument order of every kernel (CONVENTIONS.md): t, q, u, z, inputs, p, terms,
+// then the outputs; a kernel that takes a has it after terms.
+template <class Model, class... Out, OnlyOutputs<Out...> = 0>
 GeneratedKernel generated_kernel(const char* name, int (*f)(double, const double*, const double*, const double*,
                                                             const double*, const double*, const double*, Out...)) {
+  return {name, static_cast<int>(sizeof...(Out)), false, [f](const KernelPoint& x, double* const* o) {
+            return call_outputs<Model>(f, x, o, std::index_sequence_for<Out...>{});
+          }};
+}
+template <class Model, class... Out, OnlyOutputs<Out...> = 0>
+GeneratedKernel generated_kernel(const char* name, int (*f)(double, const double*, const double*, const double*,
+                                                            const double*, const double*, const double*,
+                                                            const double*, Out...)) {
   return {name, static_cast<int>(sizeof...(Out)), true, [f](const KernelPoint& x, double* const* o) {
-            return call_a_outputs(f, x, o, std::index_sequence_for<Out...>{});
+            return call_a_outputs<Model>(f, x, o, std::index_sequence_for<Out...>{});
           }};
 }
 

@@ -80,6 +80,7 @@ class ConstrainedSystem {
     fr_.setZero();
     ud_.setZero();
     llt_.compute(Eigen::Matrix<double, kNi, kNi>::Identity());
+    update_terms();
     for (int i = 0, k = 0; i < kNq; ++i) {
       bool dependent = false;
       for (int d : Model::kDependentCoordinates) dependent |= d == i;
@@ -89,6 +90,15 @@ class ConstrainedSystem {
 
   static const char* name() { return Model::kName; }
   const Params& parameters() const { return p_; }
+  // The parameters and their terms (Model::parameter_terms, "Parameter terms" in the
+  // model's header) change together: p_ is private and this is the only way to change it
+  // after construction, so no kernel ever sees terms of other parameters.
+  void set_parameters(const Params& p) {
+    p_ = p;
+    update_terms();
+  }
+  // The parameter terms of parameters(), which every kernel call of the system passes.
+  const double* terms() const { return terms_.data(); }
   void set_inputs(InputFunction f) { input_fn_ = std::move(f); }
 
   // ---- Constraints --------------------------------------------------------------------
@@ -96,14 +106,14 @@ class ConstrainedSystem {
   // q. Returns false (q unchanged in the free coordinates) if it does not converge.
   bool solve_holonomic(double* q) {
     for (int it = 0; it < opt_.holonomic_iterations; ++it) {
-      if (Model::holonomic(0.0, q, nullptr, nullptr, nullptr, p_.data(), h_.data()) != 0) return false;
+      if (Model::holonomic(0.0, q, nullptr, nullptr, nullptr, p_.data(), terms_.data(), h_.data()) != 0) return false;
       if (h_.cwiseAbs().maxCoeff() <= opt_.holonomic_tol) {
         // One more step drives |h| to rounding at no risk: Newton is quadratic here.
-        if (Model::holonomic_jac_q(0.0, q, nullptr, nullptr, nullptr, p_.data(), Hq_.data()) != 0) return false;
+        if (Model::holonomic_jac_q(0.0, q, nullptr, nullptr, nullptr, p_.data(), terms_.data(), Hq_.data()) != 0) return false;
         newton_step(q);
-        return Model::holonomic(0.0, q, nullptr, nullptr, nullptr, p_.data(), h_.data()) == 0;
+        return Model::holonomic(0.0, q, nullptr, nullptr, nullptr, p_.data(), terms_.data(), h_.data()) == 0;
       }
-      if (Model::holonomic_jac_q(0.0, q, nullptr, nullptr, nullptr, p_.data(), Hq_.data()) != 0) return false;
+      if (Model::holonomic_jac_q(0.0, q, nullptr, nullptr, nullptr, p_.data(), terms_.data(), Hq_.data()) != 0) return false;
       newton_step(q);
     }
     return false;
@@ -112,7 +122,7 @@ class ConstrainedSystem {
   // Fills the dependent speeds u[kNi..] from the independent ones: A_dep u_dep = -A_ind u_ind.
   // Returns 0, or 1 if A_dep is singular (the configuration does not fix them).
   int dependent_speeds(const double* q, double* u) {
-    if (Model::velocity_constraint(0.0, q, u, nullptr, nullptr, p_.data(), A_.data()) != 0) return 1;
+    if (Model::velocity_constraint(0.0, q, u, nullptr, nullptr, p_.data(), terms_.data(), A_.data()) != 0) return 1;
     lu_.compute(A_.template rightCols<kNd>());
     if (!(lu_.rcond() > 1e-12)) return 1;
     Eigen::Map<Speeds> um(u);
@@ -167,9 +177,9 @@ class ConstrainedSystem {
         std::snprintf(error_, sizeof error_, "input %s is not finite at t = %.9g", Model::inputs_names()[i], t);
         return -1;
       }
-    s = Model::kinematics(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), qdot_.data());
+    s = Model::kinematics(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), terms_.data(), qdot_.data());
     if (s) return fail(s, t, "kinematics");
-    s = Model::constrained_dynamics(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), M_.data(),
+    s = Model::constrained_dynamics(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), terms_.data(), M_.data(),
                                     f_.data(), c_.data());
     if (s) return fail(s, t, "constrained dynamics");
     // lu_ holds A_dep, A_ holds A from dependent_speeds().
@@ -198,10 +208,10 @@ class ConstrainedSystem {
     int s = complete(x, q_.data(), u_.data());
     if (s) return s;
     inputs_at(t, q_.data(), u_.data(), inputs_.data());
-    s = Model::outputs(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), y);
+    s = Model::outputs(t, q_.data(), u_.data(), nullptr, inputs_.data(), p_.data(), terms_.data(), y);
     if (s) return fail(s, t, "outputs");
-    Model::holonomic(t, q_.data(), nullptr, nullptr, nullptr, p_.data(), h_.data());
-    Model::velocity_constraint(t, q_.data(), nullptr, nullptr, nullptr, p_.data(), A_.data());
+    Model::holonomic(t, q_.data(), nullptr, nullptr, nullptr, p_.data(), terms_.data(), h_.data());
+    Model::velocity_constraint(t, q_.data(), nullptr, nullptr, nullptr, p_.data(), terms_.data(), A_.data());
     y[Model::kNoutputs] = h_.cwiseAbs().maxCoeff();
     y[Model::kNoutputs + 1] = (A_ * u_).cwiseAbs().maxCoeff();
     return 0;
@@ -267,7 +277,12 @@ class ConstrainedSystem {
     return status;
   }
 
+  // Non-finite terms are not an error here: every kernel that reads them reports a
+  // non-finite result, as it did when it computed them from the parameters itself.
+  void update_terms() { Model::parameter_terms(p_.data(), terms_.data()); }
+
   Params p_;
+  std::array<double, Model::kNtermsStorage> terms_{};
   ConstraintOptions opt_;
   InputFunction input_fn_;
   std::array<int, kNf> free_{};

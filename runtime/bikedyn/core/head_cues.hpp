@@ -32,7 +32,8 @@ int head_cues(System& sys, double t, const double* x, double* cues) {
   if (s) return s;
   double in[System::kNin > 0 ? System::kNin : 1];
   sys.inputs_at(t, x, in);
-  return Model::head_cues(t, x, x + kNq, x + kNq + kNu, in, sys.parameters().data(), xdot.data() + kNq, cues);
+  return Model::head_cues(t, x, x + kNq, x + kNq + kNu, in, sys.parameters().data(), sys.terms(), xdot.data() + kNq,
+                          cues);
 }
 
 }  // namespace bikedyn

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -39,6 +40,7 @@ class OdeSystem {
 
   // Implicit from the parameters, so that an integrator of the system can be built from them.
   OdeSystem(const Params& p) : p_(p) {  // NOLINT(google-explicit-constructor)
+    update_terms();
     // Scratch starts at zero, so that a copy of a fresh system copies defined values.
     inputs_.setZero();
     M_.setZero();
@@ -56,7 +58,15 @@ class OdeSystem {
 
   static const char* name() { return Model::kName; }
   const Params& parameters() const { return p_; }
-  void set_parameters(const Params& p) { p_ = p; }
+  // The parameters and their terms (Model::parameter_terms, "Parameter terms" in the
+  // model's header) change together: p_ is private and this is the only way to change it
+  // after construction, so no kernel ever sees terms of other parameters.
+  void set_parameters(const Params& p) {
+    p_ = p;
+    update_terms();
+  }
+  // The parameter terms of parameters(), which every kernel call of the system passes.
+  const double* terms() const { return terms_.data(); }
   void set_inputs(InputFunction f) { input_fn_ = std::move(f); }
   void inputs_at(double t, const double* x, double* in) const {
     for (int i = 0; i < kNin; ++i) in[i] = 0.0;
@@ -77,7 +87,7 @@ class OdeSystem {
         return -1;
       }
     // One fused kernel: M, f, q' and z' (kinematics and relaxation written in place).
-    int s = Model::step_terms(t, q, u, z, inputs_.data(), p_.data(), M_.data(), f_.data(), xdot,
+    int s = Model::step_terms(t, q, u, z, inputs_.data(), p_.data(), terms_.data(), M_.data(), f_.data(), xdot,
                               kNz > 0 ? xdot + kNq + kNu : nullptr);
     if (s) return fail(s, t, "step terms (M, f, q', z')", x);
     llt_.compute(M_);
@@ -105,7 +115,7 @@ class OdeSystem {
     const double* z = x + kNq + kNu;
     // The kernel writes the structural non-zeros only (the header's "Jacobian sparsity"):
     // its arrays were zeroed in the constructor and nothing else writes into them.
-    s = Model::step_jacobians_nonzeros(t, q, u, z, inputs_.data(), p_.data(), a_.data(), Kq_.data(), Ku_.data(),
+    s = Model::step_jacobians_nonzeros(t, q, u, z, inputs_.data(), p_.data(), terms_.data(), a_.data(), Kq_.data(), Ku_.data(),
                                        Fx_.data(), kNz > 0 ? Gx_.data() : nullptr, Maq_.data());
     if (s) return fail(s, t, "step Jacobians", x);
     Jm.setZero();
@@ -130,8 +140,8 @@ class OdeSystem {
     if constexpr (kNin > 0) {
       Eigen::Matrix<double, kNu, kNin> Fin;
       Eigen::Matrix<double, kNz == 0 ? 1 : kNz, kNin> Gin;
-      s = Model::forcing_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), Fin.data());
-      s = s ? s : Model::relaxation_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), Gin.data());
+      s = Model::forcing_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), terms_.data(), Fin.data());
+      s = s ? s : Model::relaxation_jac_inputs(t, q, u, z, inputs_.data(), p_.data(), terms_.data(), Gin.data());
       if (s) return fail(s, t, "input Jacobian", x);
       Bm.setZero();
       Bm.template middleRows<kNu>(kNq) = llt_.solve(Fin);
@@ -142,7 +152,7 @@ class OdeSystem {
 
   int outputs(double t, const double* x, double* y) {
     inputs_at(t, x, inputs_.data());
-    int s = Model::outputs(t, x, x + kNq, x + kNq + kNu, inputs_.data(), p_.data(), y);
+    int s = Model::outputs(t, x, x + kNq, x + kNq + kNu, inputs_.data(), p_.data(), terms_.data(), y);
     return s ? fail(s, t, "outputs", x) : 0;
   }
 
@@ -191,6 +201,11 @@ class OdeSystem {
   static std::vector<std::string> output_names() { return table_names(Model::outputs_names()); }
 
  private:
+  // Non-finite terms (e.g. of a zero mass that a term divides by) are not an error here:
+  // they make every kernel that reads them report a non-finite result, as the parameters
+  // themselves did when the kernels computed the terms.
+  void update_terms() { Model::parameter_terms(p_.data(), terms_.data()); }
+
   // A kernel reports a non-finite result: name the first non-finite state, which is the
   // usual cause, so the message says which input made it so.
   int fail(int status, double t, const char* what, const double* x) {
@@ -212,6 +227,7 @@ class OdeSystem {
   }
 
   Params p_;
+  std::array<double, Model::kNtermsStorage> terms_{};
   InputFunction input_fn_;
   Eigen::Matrix<double, kNin == 0 ? 1 : kNin, 1> inputs_;
   Eigen::Matrix<double, kNu, kNu> M_;

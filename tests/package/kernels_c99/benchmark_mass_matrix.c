@@ -11,9 +11,15 @@ int main(void) {
   /* Published to 14 decimals; column-major as the kernel writes it (M is symmetric). */
   const double published[4] = {80.81722, 2.31941332208709, 2.31941332208709, 0.29784188199686};
   double M[4];
-  int i, failures = 0;
-  const int rc = whipple_benchmark_matrices(0.0, whipple_q_defaults, whipple_u_defaults, NULL,
-                                            whipple_inputs_defaults, whipple_p_defaults, M, NULL, NULL, NULL);
+  /* The parameter terms of the defaults, computed once, as the header's contract asks. */
+  double terms[WHIPPLE_NTERMS_STORAGE_];
+  int i, failures = 0, rc;
+  if ((rc = whipple_parameter_terms(whipple_p_defaults, terms)) != 0) {
+    printf("whipple_parameter_terms returned %d\n", rc);
+    return 1;
+  }
+  rc = whipple_benchmark_matrices(0.0, whipple_q_defaults, whipple_u_defaults, NULL, whipple_inputs_defaults,
+                                  whipple_p_defaults, terms, M, NULL, NULL, NULL);
   if (rc != 0) {
     printf("whipple_benchmark_matrices returned %d\n", rc);
     return 1;

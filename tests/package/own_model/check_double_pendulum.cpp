@@ -25,8 +25,12 @@ int main() {
 
   const double q[2] = {0.3, -0.5}, u[2] = {0.7, -1.1};
   double M[4], f[2];
-  if (double_pendulum_mass_matrix(0.0, q, u, nullptr, nullptr, p, M) != 0 ||
-      double_pendulum_forcing(0.0, q, u, nullptr, nullptr, p, f) != 0) {
+  // The kernels read the parameter terms (products such as m2*l1*l2) from a caller-owned
+  // buffer, computed once per parameter set.
+  double terms[Model::kNtermsStorage];
+  if (double_pendulum_parameter_terms(p, terms) != 0 ||
+      double_pendulum_mass_matrix(0.0, q, u, nullptr, nullptr, p, terms, M) != 0 ||
+      double_pendulum_forcing(0.0, q, u, nullptr, nullptr, p, terms, f) != 0) {
     std::printf("FAILED: a kernel returned non-zero\n");
     return 1;
   }

@@ -39,7 +39,7 @@ TEST(BicycleMassMatrix, SymmetricPositiveDefiniteOverRandomStates) {
     q.normalize();
     double qv[Bike::kNq] = {0, 0, 0.3, q.w(), q.x(), q.y(), q.z(), M_PI * U(rng), 0, 0};
     Eigen::Matrix<double, Bike::kNu, Bike::kNu> M;
-    ASSERT_EQ(Bike::mass_matrix(0, qv, nullptr, nullptr, nullptr, p.data(), M.data()), 0);
+    ASSERT_EQ(Bike::mass_matrix(0, qv, nullptr, nullptr, nullptr, p.data(), sim.terms(), M.data()), 0);
     EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-13 * M.cwiseAbs().maxCoeff());
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Bike::kNu, Bike::kNu>> es(M);
     EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << "state " << k;

@@ -29,6 +29,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstring>
+#include <string>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -310,4 +312,55 @@ TEST(MotorcycleHeadCues, TablesNameEverySignalWithItsUnit) {
   EXPECT_EQ(Moto::head_cues_names()[kNcue], nullptr);
   EXPECT_STREQ(Moto::head_cues_names()[Cue::fz], "fz");
   EXPECT_STREQ(Moto::head_cues_names()[Cue::vz], "vz");
+}
+
+// The cues follow a parameter change at once (the parameter terms, "Parameter terms" in
+// motorcycle.h, are never stale): through OdeSystem::set_parameters, and through s->p of the
+// C stepper written between calls, each equals bit for bit the cues of a system or stepper
+// made fresh with the changed parameters. Each parameter on its own, so a term that misses
+// one of its parameters shows; most of them change the cues, so the comparison can fail.
+TEST(MotorcycleHeadCues, CuesFollowEveryParameterChange) {
+  const MotoSys::Params p0 = test::motorcycle_test_params();
+  MotoSys sys0(p0);
+  const SteadyState st = upright_steady_state(sys0, 10.0);
+  MotoSys::State x = st.x;
+  x[X::wx] = 0.2;
+  x[X::delta] = 0.02;
+  auto same = [](const double* a, const double* b) { return std::memcmp(a, b, sizeof(double) * kNcue) == 0; };
+  double c0[kNcue];
+  ASSERT_EQ(head_cues(sys0, 0.0, x.data(), c0), 0) << sys0.last_error();
+  static motorcycle_stepper a;
+  ASSERT_EQ(motorcycle_stepper_init(&a, p0.data()), 0);
+  ASSERT_EQ(motorcycle_stepper_reset(&a, 0.0, x.data()), 0);
+  double ca0[kNcue];
+  ASSERT_EQ(motorcycle_stepper_head_cues(&a, nullptr, ca0), 0);
+  MotoSys used(p0);
+  int changes = 0;
+  for (int i = 0; i < Moto::kNp; ++i) {
+    const std::string name = Moto::p_names()[i];
+    MotoSys::Params p1 = p0;
+    p1[i] = p0[i] != 0.0 ? p0[i] * 1.01 : 1e-3;
+    used.set_parameters(p1);
+    MotoSys fresh(p1);
+    double cu[kNcue], cf[kNcue];
+    const int su = head_cues(used, 0.0, x.data(), cu), sf = head_cues(fresh, 0.0, x.data(), cf);
+    EXPECT_EQ(su, sf) << name;
+    EXPECT_TRUE(same(cu, cf)) << "C++ cues after set_parameters of " << name;
+    changes += !same(cu, c0);
+    // The C stepper: a copy of one whose terms are p0's, its p changed in place.
+    static motorcycle_stepper b, d;
+    b = a;
+    b.p[i] = p1[i];
+    ASSERT_EQ(motorcycle_stepper_init(&d, p1.data()), 0);
+    ASSERT_EQ(motorcycle_stepper_reset(&d, 0.0, x.data()), 0);
+    double cb[kNcue], cd[kNcue];
+    EXPECT_EQ(motorcycle_stepper_head_cues(&b, nullptr, cb), motorcycle_stepper_head_cues(&d, nullptr, cd)) << name;
+    EXPECT_TRUE(same(cb, cd)) << "C stepper cues after s->p[" << name << "] changed";
+    used.set_parameters(p0);
+  }
+  double cr[kNcue];
+  ASSERT_EQ(head_cues(used, 0.0, x.data(), cr), 0);
+  EXPECT_TRUE(same(cr, c0)) << "C++ cues after the parameters were restored";
+  EXPECT_GT(changes, Moto::kNp / 2);
+  std::printf("parameters that change the cues at this state: %d of %d\n", changes, Moto::kNp);
 }

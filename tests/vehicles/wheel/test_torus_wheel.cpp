@@ -4,6 +4,7 @@
 // states and at the corners (zero slip, zero load, large camber); the upright wheel rolling
 // straight at constant speed; the Euler-disc run from the paper's Figure 4 start, in which the
 // energy never increases; and the command line's run of it.
+#include "support/parameter_terms.hpp"
 #include "vehicles/wheel/wheel_states.hpp"
 
 #include "bikedyn/integrate/simulator.hpp"
@@ -153,7 +154,9 @@ struct KernelForces {
 
 KernelForces kernel_forces(const double* x, const double* p) {
   double y[Model::kNoutputs];
-  EXPECT_EQ(Model::outputs(0.0, x, x + Model::kNq, x + Model::kNq + Model::kNu, nullptr, p, y), 0);
+  EXPECT_EQ(Model::outputs(0.0, x, x + Model::kNq, x + Model::kNq + Model::kNu, nullptr, p,
+                           test::parameter_terms_of<Model>(p).data(), y),
+            0);
   auto o = [&](const char* n) { return y[Info::output(n)]; };
   return {{o("Fx"), o("Fy"), o("Mx"), o("My"), o("Mz")}, o("Fz"), o("kappa"), o("alpha"), o("camber"), o("v_cx")};
 }

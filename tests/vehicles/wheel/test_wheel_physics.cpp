@@ -1,6 +1,7 @@
 // Physics of the single-wheel models, beyond numbers: the mass matrix, the kinetic
 // energy it implies, the unit quaternion kept by the simulator, the energy balance of the
 // Euler disc, and the relaxation variant at rest.
+#include "support/parameter_terms.hpp"
 #include "support/model_kernels.hpp"
 #include "support/rounding.hpp"
 #include "vehicles/wheel/wheel_models.hpp"
@@ -235,7 +236,7 @@ TEST(RelaxationAtZeroSpeed, KernelsAreFiniteAtRestUprightAndFallen) {
   double zdot[Relax::kNz];
   const auto p = relax_defaults();
   ASSERT_EQ(Relax::relaxation(0, x.data(), x.data() + Relax::kNq, x.data() + Relax::kNq + Relax::kNu, nullptr,
-                              p.data(), zdot),
+                              p.data(), test::parameter_terms_of<Relax>(p.data()).data(), zdot),
             0);
   EXPECT_EQ(zdot[0], 0.0);  // no slip velocity, no speed: the relaxed slip stays
   EXPECT_EQ(zdot[1], 0.0);

@@ -6,6 +6,7 @@
 #include "bikedyn/vehicles/whipple/benchmark_linear.hpp"
 #include "bikedyn/io/bicycle_parameters.hpp"
 #include "bikedyn/vehicles/whipple/whipple_bicycle.hpp"
+#include "support/parameter_terms.hpp"
 #include "support/benchmark_closed_form.hpp"
 #include "vehicles/whipple/whipple_states.hpp"
 
@@ -218,13 +219,13 @@ TEST(WhippleKernels, ConstraintBiasIsTheTimeDerivativeOfTheConstraint) {
     Sim::Speeds u;
     random_state(rng, sim, q, u);
     for (int i = 0; i < Model::kNu; ++i) u[i] += a(rng);  // any u: the identity holds off the constraint too
-    Model::kinematics(0, q.data(), u.data(), nullptr, nullptr, p.data(), qd.data());
+    Model::kinematics(0, q.data(), u.data(), nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), qd.data());
     Eigen::Matrix<double, 3, 1> c;
-    ASSERT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, nullptr, p.data(), c.data()), 0);
+    ASSERT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), c.data()), 0);
     auto Au = [&](double s) {
       Eigen::Matrix<double, 3, Model::kNu> A;
       const Sim::Coordinates qs = q + s * qd;
-      Model::velocity_constraint(0, qs.data(), nullptr, nullptr, nullptr, p.data(), A.data());
+      Model::velocity_constraint(0, qs.data(), nullptr, nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), A.data());
       return Eigen::Vector3d(A * u);
     };
     const double h = 1e-5;
@@ -244,10 +245,10 @@ TEST(WhippleKernels, DependentSpeedsKeepTheFrontContactOnTheRoad) {
     Sim::Speeds u;
     random_state(rng, sim, q, u);
     double h, jac[Model::kNq];
-    Model::holonomic(0, q.data(), nullptr, nullptr, nullptr, p.data(), &h);
+    Model::holonomic(0, q.data(), nullptr, nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), &h);
     EXPECT_LT(std::fabs(h), 1e-14);
-    Model::holonomic_jac_q(0, q.data(), nullptr, nullptr, nullptr, p.data(), jac);
-    Model::kinematics(0, q.data(), u.data(), nullptr, nullptr, p.data(), qd.data());
+    Model::holonomic_jac_q(0, q.data(), nullptr, nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), jac);
+    Model::kinematics(0, q.data(), u.data(), nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), qd.data());
     double hdot = 0;
     for (int j = 0; j < Model::kNq; ++j) hdot += jac[j] * qd[j];
     EXPECT_LT(std::fabs(hdot), 1e-12 * std::max(1.0, u.cwiseAbs().maxCoeff()));
@@ -266,11 +267,11 @@ TEST(WhippleKernels, MassMatrixSymmetricPositiveDefiniteAndKernelsAgree) {
     Eigen::Matrix<double, 6, 6> M, M2, M3;
     Sim::Speeds f, f2, f3;
     Eigen::Vector3d c, c2;
-    ASSERT_EQ(Model::mass_matrix(0, q.data(), u.data(), nullptr, in, p.data(), M.data()), 0);
-    ASSERT_EQ(Model::forcing(0, q.data(), u.data(), nullptr, in, p.data(), f.data()), 0);
-    ASSERT_EQ(Model::dynamics(0, q.data(), u.data(), nullptr, in, p.data(), M2.data(), f2.data()), 0);
-    ASSERT_EQ(Model::constrained_dynamics(0, q.data(), u.data(), nullptr, in, p.data(), M3.data(), f3.data(), c.data()), 0);
-    ASSERT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, in, p.data(), c2.data()), 0);
+    ASSERT_EQ(Model::mass_matrix(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M.data()), 0);
+    ASSERT_EQ(Model::forcing(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), f.data()), 0);
+    ASSERT_EQ(Model::dynamics(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M2.data(), f2.data()), 0);
+    ASSERT_EQ(Model::constrained_dynamics(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M3.data(), f3.data(), c.data()), 0);
+    ASSERT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), c2.data()), 0);
     EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-13 * M.cwiseAbs().maxCoeff());
     using Solver = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>;
     EXPECT_GT(Solver(M).eigenvalues().minCoeff(), 0.0);
@@ -291,8 +292,8 @@ TEST(WhippleKernels, ReferenceConfigurationOfRandomBicycles) {
     for (const char* n : {"w", "c", "lambda", "rR", "rF"}) b[n] *= f(rng);
     const Sim::Params p = whipple_parameters(b);
     double h, y[Model::kNoutputs];
-    Model::holonomic(0, q.data(), nullptr, nullptr, nullptr, p.data(), &h);
-    Model::outputs(0, q.data(), u.data(), nullptr, nullptr, p.data(), y);
+    Model::holonomic(0, q.data(), nullptr, nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), &h);
+    Model::outputs(0, q.data(), u.data(), nullptr, nullptr, p.data(), test::parameter_terms_of<Model>(p.data()).data(), y);
     EXPECT_NEAR(h, 0.0, 1e-15);
     EXPECT_NEAR(y[Info::output("front_contact_x")], b.w, 1e-14);
     EXPECT_NEAR(y[Info::output("front_contact_y")], 0.0, 1e-15);
@@ -316,17 +317,17 @@ TEST(WhippleKernels, NoNaNAtZeroSteerRollOrSpeed) {
     const auto x = whipple_start_state(sim, s, &q, &u);
     const double in[2] = {0, 0};
     double M[36], f[6], A[18], c[3], h, jac[8], qd[8], y[Model::kNoutputs], bm[16];
-    EXPECT_EQ(Model::mass_matrix(0, q.data(), u.data(), nullptr, in, p.data(), M), 0);
-    EXPECT_EQ(Model::forcing(0, q.data(), u.data(), nullptr, in, p.data(), f), 0);
-    EXPECT_EQ(Model::dynamics(0, q.data(), u.data(), nullptr, in, p.data(), M, f), 0);
-    EXPECT_EQ(Model::constrained_dynamics(0, q.data(), u.data(), nullptr, in, p.data(), M, f, c), 0);
-    EXPECT_EQ(Model::velocity_constraint(0, q.data(), u.data(), nullptr, in, p.data(), A), 0);
-    EXPECT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, in, p.data(), c), 0);
-    EXPECT_EQ(Model::holonomic(0, q.data(), u.data(), nullptr, in, p.data(), &h), 0);
-    EXPECT_EQ(Model::holonomic_jac_q(0, q.data(), u.data(), nullptr, in, p.data(), jac), 0);
-    EXPECT_EQ(Model::kinematics(0, q.data(), u.data(), nullptr, in, p.data(), qd), 0);
-    EXPECT_EQ(Model::outputs(0, q.data(), u.data(), nullptr, in, p.data(), y), 0);
-    EXPECT_EQ(Model::benchmark_matrices(0, q.data(), u.data(), nullptr, in, p.data(), bm, bm + 4, bm + 8, bm + 12), 0);
+    EXPECT_EQ(Model::mass_matrix(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M), 0);
+    EXPECT_EQ(Model::forcing(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), f), 0);
+    EXPECT_EQ(Model::dynamics(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M, f), 0);
+    EXPECT_EQ(Model::constrained_dynamics(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), M, f, c), 0);
+    EXPECT_EQ(Model::velocity_constraint(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), A), 0);
+    EXPECT_EQ(Model::velocity_constraint_bias(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), c), 0);
+    EXPECT_EQ(Model::holonomic(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), &h), 0);
+    EXPECT_EQ(Model::holonomic_jac_q(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), jac), 0);
+    EXPECT_EQ(Model::kinematics(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), qd), 0);
+    EXPECT_EQ(Model::outputs(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), y), 0);
+    EXPECT_EQ(Model::benchmark_matrices(0, q.data(), u.data(), nullptr, in, p.data(), test::parameter_terms_of<Model>(p.data()).data(), bm, bm + 4, bm + 8, bm + 12), 0);
     Sim::State xd;
     ASSERT_EQ(sim.rhs(0.0, x.data(), xd.data()), 0) << sim.last_error();
     for (int i = 0; i < Sim::kN; ++i) EXPECT_TRUE(std::isfinite(xd[i]));

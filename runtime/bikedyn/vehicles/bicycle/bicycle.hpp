@@ -297,8 +297,10 @@ typename OdeSystem<Model>::Params bicycle_model_parameters(const BicycleParamete
     x[Model::X::qw] = 1.0;
     const double inputs[Model::kNinputs] = {};
     Eigen::Matrix<double, Model::kNu, Model::kNu> M;
+    std::array<double, Model::kNtermsStorage> terms{};
+    Model::parameter_terms(p.data(), terms.data());
     if (Model::mass_matrix(0.0, x.data(), x.data() + Model::kNq, x.data() + Model::kNq + Model::kNu, inputs, p.data(),
-                           M.data()) != 0)
+                           terms.data(), M.data()) != 0)
       throw std::invalid_argument(b.origin() + ": the tyred model's mass matrix is not finite at upright");
     require_positive_definite(M, "the tyred model's mass matrix at upright", b);
   }

@@ -115,7 +115,7 @@ int run_simulate(const SimulateOptions& o) {
       for (const auto& [i, p] : pulses) in[i] += p.at(r.t[k]);
       sys.rhs(r.t[k], x, xd.data());
       Bike::head_motion(r.t[k], x, x + Bike::kNq, x + Bike::kNq + Bike::kNu, in, sys.parameters().data(),
-                        xd.data() + Bike::kNq, h.data());
+                        sys.terms(), xd.data() + Bike::kNq, h.data());
       for (int j = 0; j < 12; ++j) head[j][k] = h[j];
     }
     sys.set_inputs(nullptr);

@@ -15,6 +15,7 @@
 
 #include "whipple.hpp"
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <stdexcept>
@@ -61,7 +62,9 @@ inline BenchmarkMatrices whipple_benchmark_matrices(const WhippleSystem::Params&
       p[r] = kSkateRadius;
     }
   BenchmarkMatrices b;
-  if (WhippleModel::benchmark_matrices(0.0, nullptr, nullptr, nullptr, nullptr, p.data(), b.M.data(),
+  std::array<double, WhippleModel::kNtermsStorage> terms{};
+  WhippleModel::parameter_terms(p.data(), terms.data());
+  if (WhippleModel::benchmark_matrices(0.0, nullptr, nullptr, nullptr, nullptr, p.data(), terms.data(), b.M.data(),
                                        b.C1.data(), b.K0.data(), b.K2.data()) != 0)
     throw std::invalid_argument("whipple benchmark_matrices: a matrix entry is not finite for these parameters");
   b.g = p[ModelInfo<WhippleModel>::p("g")];
@@ -90,8 +93,8 @@ whipple_upright_reduced_mass_matrix(const WhippleSystem::Params& p) {
     throw std::invalid_argument("no upright configuration satisfies the holonomic constraint");
   Eigen::Matrix<double, kNd, Model::kNu> A;
   Eigen::Matrix<double, Model::kNu, Model::kNu> M;
-  if (Model::velocity_constraint(0.0, q.data(), u.data(), nullptr, nullptr, p.data(), A.data()) != 0 ||
-      Model::mass_matrix(0.0, q.data(), u.data(), nullptr, nullptr, p.data(), M.data()) != 0)
+  if (Model::velocity_constraint(0.0, q.data(), u.data(), nullptr, nullptr, p.data(), sys.terms(), A.data()) != 0 ||
+      Model::mass_matrix(0.0, q.data(), u.data(), nullptr, nullptr, p.data(), sys.terms(), M.data()) != 0)
     throw std::invalid_argument("the no-slip model's constraint or mass matrix is not finite at upright");
   const Eigen::FullPivLU<Eigen::Matrix<double, kNd, kNd>> lu(A.template rightCols<kNd>());
   if (!lu.isInvertible())

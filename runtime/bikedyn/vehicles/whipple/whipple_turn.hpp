@@ -286,8 +286,8 @@ class WhippleTurnSolver {
     Eigen::Matrix<double, kNd, 1> c;
     Eigen::Matrix<double, kNd, kNu> A;
     const double in[Model::kNinputs] = {0.0, steer_torque};
-    if (Model::constrained_dynamics(0.0, q.data(), u.data(), nullptr, in, p_.data(), M.data(), f.data(), c.data()) != 0 ||
-        Model::velocity_constraint(0.0, q.data(), u.data(), nullptr, in, p_.data(), A.data()) != 0)
+    if (Model::constrained_dynamics(0.0, q.data(), u.data(), nullptr, in, p_.data(), sys_.terms(), M.data(), f.data(), c.data()) != 0 ||
+        Model::velocity_constraint(0.0, q.data(), u.data(), nullptr, in, p_.data(), sys_.terms(), A.data()) != 0)
       throw std::runtime_error("whipple steady turn: the constrained dynamics are not finite at the turn");
     Eigen::Matrix<double, kNu + kNd, kNu + kNd> K = Eigen::Matrix<double, kNu + kNd, kNu + kNd>::Zero();
     K.topLeftCorner<kNu, kNu>() = M;

@@ -327,14 +327,15 @@ TEST(MotorcycleHeadCues, CuesFollowEveryParameterChange) {
   x[X::wx] = 0.2;
   x[X::delta] = 0.02;
   auto same = [](const double* a, const double* b) { return std::memcmp(a, b, sizeof(double) * kNcue) == 0; };
+  // (sys0 is not the reference: the steady-state search leaves its inputs set.)
+  MotoSys used(p0);
   double c0[kNcue];
-  ASSERT_EQ(head_cues(sys0, 0.0, x.data(), c0), 0) << sys0.last_error();
+  ASSERT_EQ(head_cues(used, 0.0, x.data(), c0), 0) << used.last_error();
   static motorcycle_stepper a;
   ASSERT_EQ(motorcycle_stepper_init(&a, p0.data()), 0);
   ASSERT_EQ(motorcycle_stepper_reset(&a, 0.0, x.data()), 0);
   double ca0[kNcue];
   ASSERT_EQ(motorcycle_stepper_head_cues(&a, nullptr, ca0), 0);
-  MotoSys used(p0);
   int changes = 0;
   for (int i = 0; i < Moto::kNp; ++i) {
     const std::string name = Moto::p_names()[i];

@@ -1,7 +1,10 @@
 #include "codegen/kernel.hpp"
 
+#include "codegen/parameter_terms.hpp"
+
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <unordered_map>
 #include <set>
 #include <stdexcept>
@@ -95,6 +98,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
 
   const auto symbol_name = [&](int id) -> std::string {
     if (id == -1) return "t";
+    if (is_parameter_term(id)) return "pt" + std::to_string(id - kParameterTermBase);
     return symbol_alias(info_of(id));
   };
 
@@ -106,6 +110,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     std::vector<int> entries;   // column-major, in the chosen mode
     std::string trial_array;    // the array name its trial was printed with
     PrintedKernel trial;        // the chosen mode's code, alone
+    std::optional<ExprGraph> trial_graph;  // and its optimised graph, before hoisting
   };
   std::vector<Jacobian> jacobians;
   std::map<std::pair<std::vector<int>, std::vector<int>>, std::size_t> jacobian_of;
@@ -190,10 +195,10 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     for (auto& r : a) r.nodes = bake(r.nodes);
   for (auto& j : jacobians) {
     const std::vector<OutputArray> layout{{j.trial_array, 0, static_cast<int>(j.f.size() * j.vars.size()), true}};
-    auto trial = [&](const std::vector<int>& entries) {
-      ExprGraph g = model.extract(entries);
-      g.optimise();
-      return print_c(g, layout, symbol_name);
+    auto trial = [&](const std::vector<int>& entries, std::optional<ExprGraph>& g) {
+      g.emplace(model.extract(entries));
+      g->optimise();
+      return print_c(*g, layout, symbol_name);
     };
     std::vector<std::vector<int>> candidates;
     std::vector<long> raw;
@@ -208,15 +213,65 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       if (raw[c] > kTrialMargin * fewest) continue;
       const std::vector<int> entries = bake(model.simplify_identities(candidates[c]));
       if (!first && entries == j.entries) continue;
-      PrintedKernel printed = trial(entries);
+      std::optional<ExprGraph> graph;
+      PrintedKernel printed = trial(entries, graph);
       if (first || printed.ops.total() < j.trial.ops.total()) {
         j.entries = entries;
         j.trial = std::move(printed);
+        j.trial_graph = std::move(graph);
       }
       first = false;
     }
   }
 
+  // Parameter-only terms (issue 9, point 3), hoisted from each kernel's optimised graph
+  // into one table for the model (codegen/parameter_terms.hpp); none when every parameter
+  // is baked. The kernels are printed once the table is numbered.
+  const auto is_parameter = [](int id) {
+    return id >= 0 && id / kKindStride == static_cast<int>(SymbolKind::kParameter);
+  };
+  ParameterTerms hoisting(resolve, is_parameter, kParameterTermBase);
+  std::vector<std::optional<ExprGraph>> graphs(specs.size());
+  std::vector<double> seconds(specs.size(), 0.0);
+  // A kernel of several Jacobians (the fused step_jacobians) also tries them formed
+  // together: one vertex elimination over all their functions and variables, so that what
+  // the functions share (the tyre's slip: both the force and its relaxation use it) is
+  // multiplied out once. Kept, in graphs[k] and `roots`, when CSE makes it cheaper.
+  auto try_joint_elimination = [&](std::size_t k, std::vector<int>& roots) {
+    std::vector<int> joint_f, joint_vars;
+    int jacobian_arrays = 0;
+    for (const auto& a : arrays[k]) {
+      if (a.jacobian < 0) continue;
+      ++jacobian_arrays;
+      const Jacobian& j = jacobians[a.jacobian];
+      joint_f.insert(joint_f.end(), j.f.begin(), j.f.end());
+      for (int v : j.vars)
+        if (std::find(joint_vars.begin(), joint_vars.end(), v) == joint_vars.end()) joint_vars.push_back(v);
+    }
+    if (jacobian_arrays < 2) return;
+    const std::vector<int> joint =
+        bake(model.simplify_identities(model.jacobian(joint_f, joint_vars, ExprGraph::JacobianMode::kElimination)));
+    std::vector<int> joint_roots;
+    std::size_t row0 = 0;
+    for (const auto& a : arrays[k]) {
+      if (a.jacobian < 0) {
+        joint_roots.insert(joint_roots.end(), a.nodes.begin(), a.nodes.end());
+        continue;
+      }
+      const Jacobian& j = jacobians[a.jacobian];
+      for (int v : j.vars) {
+        const std::size_t col = std::find(joint_vars.begin(), joint_vars.end(), v) - joint_vars.begin();
+        for (std::size_t i = 0; i < j.f.size(); ++i) joint_roots.push_back(joint[col * joint_f.size() + row0 + i]);
+      }
+      row0 += j.f.size();
+    }
+    ExprGraph gj = model.extract(joint_roots);
+    gj.optimise();
+    if (print_c(gj, layouts[k], symbol_name).ops.total() < print_c(*graphs[k], layouts[k], symbol_name).ops.total()) {
+      graphs[k].emplace(std::move(gj));
+      roots = std::move(joint_roots);
+    }
+  };
   std::vector<GeneratedKernel> out;
   for (std::size_t k = 0; k < specs.size(); ++k) {
     auto start = std::chrono::steady_clock::now();
@@ -229,51 +284,19 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     }
     const bool alone = arrays[k].size() == 1 && arrays[k][0].jacobian >= 0 &&
                        jacobians[arrays[k][0].jacobian].trial_array == specs[k].arrays[0].name;
-    if (alone) {
+    if (alone && baked) {
       gk.code = jacobians[arrays[k][0].jacobian].trial;
     } else {
-      ExprGraph g = model.extract(roots);
-      g.optimise();
-      gk.code = print_c(g, layouts[k], symbol_name);
-      // A kernel of several Jacobians (the fused step_jacobians) also tries them formed
-      // together: one vertex elimination over all their functions and variables, so
-      // that what the functions share (the tyre's slip, both the force and its relaxation
-      // use it) is multiplied out once. Kept when CSE makes it cheaper.
-      std::vector<int> joint_f, joint_vars;
-      int jacobian_arrays = 0;
-      for (const auto& a : arrays[k]) {
-        if (a.jacobian < 0) continue;
-        ++jacobian_arrays;
-        const Jacobian& j = jacobians[a.jacobian];
-        joint_f.insert(joint_f.end(), j.f.begin(), j.f.end());
-        for (int v : j.vars)
-          if (std::find(joint_vars.begin(), joint_vars.end(), v) == joint_vars.end()) joint_vars.push_back(v);
+      // A kernel that is one Jacobian alone starts from its trial's optimised graph (the
+      // trial was printed without terms).
+      if (alone) {
+        graphs[k].emplace(*jacobians[arrays[k][0].jacobian].trial_graph);
+      } else {
+        graphs[k].emplace(model.extract(roots));
+        graphs[k]->optimise();
+        try_joint_elimination(k, roots);
       }
-      if (jacobian_arrays >= 2) {
-        const std::vector<int> joint = bake(model.simplify_identities(
-            model.jacobian(joint_f, joint_vars, ExprGraph::JacobianMode::kElimination)));
-        std::vector<int> joint_roots;
-        std::size_t row0 = 0;
-        for (const auto& a : arrays[k]) {
-          if (a.jacobian < 0) {
-            joint_roots.insert(joint_roots.end(), a.nodes.begin(), a.nodes.end());
-            continue;
-          }
-          const Jacobian& j = jacobians[a.jacobian];
-          for (int v : j.vars) {
-            const std::size_t col = std::find(joint_vars.begin(), joint_vars.end(), v) - joint_vars.begin();
-            for (std::size_t i = 0; i < j.f.size(); ++i) joint_roots.push_back(joint[col * joint_f.size() + row0 + i]);
-          }
-          row0 += j.f.size();
-        }
-        ExprGraph gj = model.extract(joint_roots);
-        gj.optimise();
-        PrintedKernel pj = print_c(gj, layouts[k], symbol_name);
-        if (pj.ops.total() < gk.code.ops.total()) {
-          gk.code = std::move(pj);
-          roots = std::move(joint_roots);
-        }
-      }
+      if (!baked) hoisting.hoist(*graphs[k]);
     }
     std::uint64_t digest = fingerprint_mix(0, specs[k].name + "\n" + specs[k].description);
     digest = fingerprint_mix(digest, specs[k].takes_multiplier);
@@ -281,13 +304,63 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       digest = fingerprint_mix(digest, arr.name + ":" + std::to_string(arr.rows) + "x" + std::to_string(arr.cols));
     for (int r : roots) digest = fingerprint_mix(digest, model.node(r).fingerprint);
     gk.digest = digest;
+    seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.push_back(std::move(gk));
+  }
+  std::vector<ExprGraph*> hoisted;
+  for (auto& g : graphs)
+    if (g) hoisted.push_back(&*g);
+  const std::vector<int> terms = hoisting.number_terms(hoisted);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    auto start = std::chrono::steady_clock::now();
+    GeneratedKernel& gk = out[k];
+    if (graphs[k]) gk.code = print_c(*graphs[k], layouts[k], symbol_name);
+    graphs[k].reset();
+    // The code depends on the numbers of the terms it reads, too.
+    for (int id : gk.code.used_symbols)
+      if (is_parameter_term(id))
+        gk.digest = fingerprint_mix(fingerprint_mix(gk.digest, static_cast<std::uint64_t>(id)),
+                                    hoisting.graph().node(terms.at(id - kParameterTermBase)).fingerprint);
     std::set<std::string> used;
     for (int id : gk.code.used_symbols) {
       if (id == -1) used.insert("t");
+      else if (is_parameter_term(id)) used.insert("terms");
       else used.insert(symbol_argument(info_of(id).kind));
     }
-    for (const char* a : {"t", "q", "u", "z", "inputs", "p", "a"})
+    for (const char* a : {"t", "q", "u", "z", "inputs", "p", "terms", "a"})
       if (used.count(a)) gk.used_arguments.push_back(a);
+    gk.seconds = seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  // The parameter-terms kernel last, so that out[k] stays the kernel of specs[k].
+  {
+    auto start = std::chrono::steady_clock::now();
+    GeneratedKernel gk;
+    gk.spec.name = "parameter_terms";
+    gk.spec.description =
+        "Subexpressions of the kernels that depend on parameters only, computed once per parameter set: "
+        "the `terms` argument of every other kernel of the model";
+    gk.spec.parameter_terms = true;
+    KernelArray arr;
+    arr.name = "terms";
+    arr.description = "the parameter terms";
+    arr.rows = static_cast<int>(terms.size());
+    gk.spec.arrays.push_back(arr);
+    std::uint64_t digest = fingerprint_mix(0, gk.spec.name + "\n" + gk.spec.description);
+    for (int r : terms) digest = fingerprint_mix(digest, hoisting.graph().node(r).fingerprint);
+    gk.digest = digest;
+    const std::vector<OutputArray> layout{{arr.name, 0, arr.rows, false}};
+    if (terms.empty()) {
+      gk.code.assignments.emplace_back();
+      gk.code.stored.emplace_back();
+    } else {
+      ExprGraph g = hoisting.graph().extract(terms);
+      g.optimise();
+      gk.code = print_c(g, layout, symbol_name);
+    }
+    for (int id : gk.code.used_symbols)
+      if (id == -1 || is_parameter_term(id) || info_of(id).kind != SymbolKind::kParameter)
+        throw std::logic_error("parameter terms: a term depends on something other than parameters");
+    if (!gk.code.used_symbols.empty()) gk.used_arguments.push_back("p");
     gk.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.push_back(std::move(gk));
   }

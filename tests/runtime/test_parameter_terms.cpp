@@ -133,7 +133,7 @@ TEST(ParameterTerms, StaleTermsGiveOtherResults) {
 struct WhippleResult {
   int status = 0;
   WhippleSystem::State xdot;
-  Eigen::Matrix<double, WhippleModel::kNoutputs, 1> y;
+  Eigen::Matrix<double, WhippleSystem::kNout, 1> y;  // the outputs and the constraint diagnostics
   bool operator==(const WhippleResult& o) const {
     return status == o.status && same_bits(xdot, o.xdot) && same_bits(y, o.y);
   }

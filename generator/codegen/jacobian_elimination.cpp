@@ -131,10 +131,14 @@ std::vector<int> ExprGraph::jacobian_by_elimination(const std::vector<int>& f, c
 
   for (int v = 0; v < inner; ++v)
     if (intermediate(v) && !eliminated[v]) throw std::logic_error("jacobian_by_elimination: a vertex was left");
-  std::vector<int> column(vars.size(), -1);  // variable's vertex
-  for (std::size_t j = 0; j < vars.size(); ++j) {
-    auto it = vertex_of.find(symbol(vars[j]));
-    if (it != vertex_of.end()) column[j] = it->second;
+  // Each variable's vertex (none for a variable no output depends on), found among the
+  // symbol vertices rather than by symbol(), which would add a node for a missing one.
+  std::vector<int> column(vars.size(), -1);
+  for (int v = 0; v < inner; ++v) {
+    const Node& n = nodes_[node_of[v]];
+    if (n.op != Op::kSymbol) continue;
+    for (std::size_t j = 0; j < vars.size(); ++j)
+      if (vars[j] == n.payload) column[j] = v;
   }
   std::vector<int> jac(f.size() * vars.size(), zero);
   for (std::size_t i = 0; i < f.size(); ++i) {

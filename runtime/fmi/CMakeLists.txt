@@ -7,7 +7,10 @@
 # The archive's sources/ folder is what the shared library is built from: the wrapper of
 # this folder, the generated stepper, kernels (copied as .c: they are C99) and tables, and the
 # model's glue fmu_model.h. So the binary of the archive is the proof that its sources build
-# with a C compiler alone.
+# with a C compiler alone. The two archives of a model hold byte-identical copies of everything
+# but the FMI wrapper (fmu2.c or fmu3.c) and its header: those shared sources are compiled
+# once, from the FMI 2.0 archive's copies, into an object library that both binaries link
+# (compiling them twice cost CI minutes for the same objects).
 set(BIKEDYN_FMU_DIR ${PROJECT_BINARY_DIR}/fmus CACHE INTERNAL "where the FMUs are written")
 set(BIKEDYN_FMU_STAGE ${PROJECT_BINARY_DIR}/fmus/stage CACHE INTERNAL "the FMUs' unpacked trees")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
@@ -74,8 +77,31 @@ foreach(m ${BIKEDYN_MODELS})
     # Sources and headers: the headers are copied before anything compiles.
     set(c_sources ${copied})
     list(FILTER c_sources INCLUDE REGEX "\\.[ch]$")
+    # The version-independent sources (kernels, tables, stepper, fmu_core) and the wrapper.
+    set(shared_sources ${c_sources})
+    list(FILTER shared_sources EXCLUDE REGEX "/(fmu${version}\\.c|bikedyn_fmi${version}\\.h)$")
+    set(wrapper_sources ${c_sources})
+    list(FILTER wrapper_sources INCLUDE REGEX "/(fmu${version}\\.c|bikedyn_fmi${version}\\.h)$")
+    set(objects bikedyn_fmu_objects_${m})
+    if(version EQUAL 2)
+      add_library(${objects} OBJECT ${shared_sources})
+      target_include_directories(${objects} PRIVATE ${src})
+      set_target_properties(${objects} PROPERTIES
+        POSITION_INDEPENDENT_CODE ON C_STANDARD 99 C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden)
+      bikedyn_warnings(${objects})
+    endif()
     set(target bikedyn_fmu${version}_${m})
-    add_library(${target} MODULE ${c_sources})
+    # The FMI 3.0 archive's copies of the shared sources are listed too, marked as headers so
+    # that they are copied but not compiled: its staged tree is complete before it is archived.
+    add_library(${target} MODULE ${wrapper_sources} $<TARGET_OBJECTS:${objects}>)
+    if(version EQUAL 3)
+      target_sources(${target} PRIVATE ${shared_sources})
+      set_source_files_properties(${shared_sources} PROPERTIES HEADER_FILE_ONLY ON)
+    else()
+      set(shared_headers ${shared_sources})
+      list(FILTER shared_headers INCLUDE REGEX "\\.h$")
+      target_sources(${target} PRIVATE ${shared_headers})
+    endif()
     target_include_directories(${target} PRIVATE ${src})
     target_link_libraries(${target} PRIVATE m)
     if(version EQUAL 2)

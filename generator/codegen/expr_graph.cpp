@@ -445,7 +445,8 @@ enum class GinacClass { kNumeric, kSymbol, kAdd, kMul, kPower, kFunction, kConst
 // conversion. The exact classes are recognised by the address of their type_info first;
 // anything else (a subclass such as realsymbol) goes through is_a.
 GinacClass class_of(const ex& e) {
-  const std::type_info* t = &typeid(ex_to<GiNaC::basic>(e));
+  const GiNaC::basic& b = ex_to<GiNaC::basic>(e);
+  const std::type_info* t = &typeid(b);
   if (t == &typeid(GiNaC::mul)) return GinacClass::kMul;
   if (t == &typeid(GiNaC::add)) return GinacClass::kAdd;
   if (t == &typeid(GiNaC::power)) return GinacClass::kPower;
@@ -772,7 +773,10 @@ int ExprGraph::extract_shared_pairs(int max_args_considered) {
   std::vector<Key> before, after;  // a holder's pairs before and after its rewrite
   int round = 0;            // which extraction (counting the ones that found a current top)
   while (!heap.empty()) {
-    auto [count, key] = heap.top();
+    // Not a structured binding: the lambda below captures key, which clang 14 (the
+    // sanitizer build's compiler) does not allow for a binding.
+    const int count = heap.top().first;
+    const Key key = heap.top().second;
     heap.pop();
     SharedPair* top = pairs.find(key);
     if (!top) continue;

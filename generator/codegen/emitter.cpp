@@ -185,9 +185,9 @@ BaseUnits base_units(const std::string& unit) {
     else if (base == "1" && p == 1) {}
     else throw std::runtime_error("unit '" + unit + "': unknown base unit '" + base + "' (FMU unit definitions)");
     if (j == unit.size()) break;
-    if (unit[j] == '*') sign = sign;  // a product continues in the same numerator or denominator
-    else if (unit[j] == '/') sign = -1;
-    else throw std::runtime_error("unit '" + unit + "': unexpected '" + std::string(1, unit[j]) + "'");
+    // A product ('*') continues in the same numerator or denominator; '/' starts the denominator.
+    if (unit[j] == '/') sign = -1;
+    else if (unit[j] != '*') throw std::runtime_error("unit '" + unit + "': unexpected '" + std::string(1, unit[j]) + "'");
     i = j + 1;
   }
   return b;

@@ -4,8 +4,8 @@
 #include <math.h>
 
 /* Named outputs (see the outputs table).
- * Operations: 241 (73 add, 154 mul, 3 div, 4 neg, 6 call,
- * 1 branch); 63 temporaries. */
+ * Operations: 236 (70 add, 152 mul, 3 div, 4 neg, 6 call,
+ * 1 branch); 59 temporaries. */
 int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const double* z,
     const double* inputs, const double* p, const double* terms, double* y) {
   (void)t;
@@ -37,81 +37,77 @@ int wheel_vcx_baked_outputs(double t, const double* q, const double* u, const do
   const double t8 = sqrt(t7);
   const double t9 = 1.0/t8;
   const double t10 = t2*t9;
-  const double t11 = t6*t9;
-  const double t12 = 2.0*u_vy*t10 + u_vx*t11;
-  const double t13 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
-  const double t14 = t2*q_qw - t6*q_qz;
-  const double t15 = q_qz*q_qy;
-  const double t16 = q_qw*q_qx;
-  const double t17 = t15 + t16;
-  const double t18 = t17/(t8*t8*t8);
-  const double t19 = 1.2*t2;
-  const double t20 = t18*t19;
-  const double t21 = -0.3*t10;
-  const double t22 = t9*t17;
-  const double t23 = -0.3*t22;
-  const double t24 = t3*t18;
-  const double t25 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
-  const double t26 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
-  const double t27 = t6*q_qx + t2*q_qy;
-  const double t28 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
-  const double t29 = 0.3*t9;
-  const double t30 = -1.2*t22;
-  const double t31 = t6*t18;
-  const double t32 = t6*t29;
-  const double t33 = 2.0*(t13*(t14*t20 + q_qy*t21 + q_qw*t23) + (0.3*q_qx*t22 + q_qz*t21 - 1.2*q_qx*t24)*t25 + t26*(t27*t20 + q_qy*t23 + 0.3*q_qw*t10) - (1.2*q_qz*t24 + q_qx*t21 + q_qz*t23)*t28)*t11 - 2.0*(t26*(q_qx*t30 + 1.2*t27*t31 + q_qw*t32) - t6*t25*(q_qz*t29 + q_qx*t20) - (q_qz*t20 - 0.3*t9*q_qx)*t6*t28 - t13*(q_qz*t30 + q_qy*t32 - 1.2*t14*t31))*t10;
-  const double t34 = t12 + t33;
-  const double t35 = q_qz*q_qx;
-  const double t36 = q_qw*q_qy;
-  const double t37 = 2.0*u_wz;
-  const double t38 = -2.0*q_qy*q_qy;
+  const double t11 = 2.0*t10;
+  const double t12 = u_vy*t11 + t9*t6*u_vx;
+  const double t13 = q_qz*q_qy;
+  const double t14 = q_qw*q_qx;
+  const double t15 = t13 + t14;
+  const double t16 = 1.0/(t8*t8*t8);
+  const double t17 = t15*t16;
+  const double t18 = 0.3*t9;
+  const double t19 = 1.2*(t6*q_qx + t2*q_qy)*t17 + q_qw*t18;
+  const double t20 = t9*t15;
+  const double t21 = u_wy*q_qz - q_qw*u_wx - u_wz*q_qy;
+  const double t22 = q_qy*t18 - 1.2*(t2*q_qw - t6*q_qz)*t17;
+  const double t23 = u_wy*q_qx + u_wz*q_qw - u_wx*q_qy;
+  const double t24 = t15*(t18 - 1.2*t3*t16);
+  const double t25 = q_qx*u_wx + u_wy*q_qy + q_qz*u_wz;
+  const double t26 = u_wy*q_qw + q_qz*u_wx - u_wz*q_qx;
+  const double t27 = -2.0*t6;
+  const double t28 = 1.2*t2;
+  const double t29 = t28*t17;
+  const double t30 = t9*((0.3*q_qw*t20 + t22*t2)*t23 - (t19*t2 - 0.3*q_qy*t20)*t21 - (q_qz*t24 + q_qx*t2*t18)*t25 - t26*(q_qx*t24 - 0.3*q_qz*t10))*t27 + ((1.2*q_qx*t20 - t6*t19)*t21 + t23*(t6*t22 - 1.2*q_qz*t20) + t6*(t26*(q_qz*t18 + q_qx*t29) + (q_qz*t29 - 0.3*t9*q_qx)*t25))*t11;
+  const double t31 = t12 + t30;
+  const double t32 = q_qw*q_qy;
+  const double t33 = q_qz*q_qx;
+  const double t34 = 2.0*u_wx;
+  const double t35 = 2.0*t15;
+  const double t36 = -2.0*q_qy*q_qy;
+  const double t37 = (t33 - t32)*t34 + u_wy*t35 + (t36 + t5)*u_wz;
+  const double t38 = 2.0*u_wz;
   const double t39 = -2.0*t2;
-  const double t40 = (t35 + t36)*t37 + (1.0 + t4 + t38)*u_wx + u_wy*t39;
-  const double t41 = 2.0*u_wx;
-  const double t42 = 2.0*t17;
-  const double t43 = (t35 - t36)*t41 + u_wy*t42 + (t38 + t5)*u_wz;
-  const double t44 = t7*t9;
-  const double t45 = (t1 + t0)*t41 + u_wy*t6 + (t15 - t16)*t37;
-  const double t46 = t6*t22;
-  const double t47 = t7*t29;
-  const double t48 = t40*t47 + t2*t43*t30 + u_vy;
-  const double t49 = u_vx - 0.3*t45*t44 - 0.6*t43*t46;
-  const double t50 = t9*(2.0*t48*t2 + t49*t6);
-  const double t51 = t9*(t48*t6 + t49*t39);
-  const double t52 = 1.0/(fabs(t34) + 0.01);
-  const double t53 = t50*t52;
-  const double t54 = atan(-t51*t52);
-  const double t55 = t47 - q_z;
-  const double t56 = (t55 > 0.0 ? 1.0 : 0.0);
-  const double t57 = 0.6*t46;
-  const double t58 = t22*t19;
-  const double t59 = u_vx*u_vx + u_vz*u_vz + 0.03015*u_wz*u_wz + u_vy*u_vy + 0.03015*u_wx*u_wx + 0.06*u_wy*u_wy;
-  const double t60 = 19.62*q_z;
-  const double t61 = fmax(t55, 0.0);
-  const double t62 = 60000.0*t61*t61;
+  const double t40 = (t33 + t32)*t38 + (1.0 + t4 + t36)*u_wx + u_wy*t39;
+  const double t41 = (t1 + t0)*t34 + u_wy*t6 + (t13 - t14)*t38;
+  const double t42 = 0.3*t7;
+  const double t43 = 0.6*t6;
+  const double t44 = t15*t37;
+  const double t45 = t9*(t41*t42 + t43*t44) - u_vx;
+  const double t46 = u_vy + t9*(t40*t42 - 1.2*t2*t44);
+  const double t47 = t9*(t45*t6 + t46*t39);
+  const double t48 = t9*(2.0*t45*t2 + t6*t46);
+  const double t49 = 1.0/(0.01 + fabs(t31));
+  const double t50 = t49*t47;
+  const double t51 = atan(-t48*t49);
+  const double t52 = t7*t18 - q_z;
+  const double t53 = (t52 > 0.0 ? 1.0 : 0.0);
+  const double t54 = 224.84520000000003*t53;
+  const double t55 = u_vx*u_vx + u_vz*u_vz + 0.03015*u_wz*u_wz + u_vy*u_vy + 0.03015*u_wx*u_wx + 0.06*u_wy*u_wy;
+  const double t56 = 19.62*q_z;
+  const double t57 = fmax(t52, 0.0);
+  const double t58 = 60000.0*t57*t57;
 
 
   y[0] = t12;
-  y[1] = t34;
-  y[2] = t33;
-  y[3] = -0.6*(4.0*t2*t40*t22 + t43*t44 - 2.0*t45*t46)*t22;
-  y[4] = t50;
-  y[5] = t51;
-  y[6] = -t53;
-  y[7] = t54;
-  y[8] = -224.84520000000003*t56*t53;
-  y[9] = 224.84520000000003*t56*t54;
-  y[10] = t56*fmax(120000.0*t55 - 4000.0*(t40*t57 + t45*t58 + u_vz), 0.0);
-  y[11] = -t55;
+  y[1] = t31;
+  y[2] = t30;
+  y[3] = -0.6*t9*(t7*t37 + t15*(4.0*t40*t2 + t41*t27))*t20;
+  y[4] = -t47;
+  y[5] = t48;
+  y[6] = t50;
+  y[7] = t51;
+  y[8] = t50*t54;
+  y[9] = t51*t54;
+  y[10] = fmax(120000.0*t52 - 4000.0*(u_vz + (t40*t43 + t41*t28)*t20), 0.0)*t53;
+  y[11] = -t52;
   y[12] = t8;
-  y[13] = -asin(t42);
+  y[13] = -asin(t35);
   y[14] = u_wy;
-  y[15] = q_x - t58;
-  y[16] = t57 + q_y;
-  y[17] = t59;
-  y[18] = t60;
-  y[19] = t62;
-  y[20] = t59 + t60 + t62;
+  y[15] = q_x - t20*t28;
+  y[16] = t20*t43 + q_y;
+  y[17] = t55;
+  y[18] = t56;
+  y[19] = t58;
+  y[20] = t55 + t56 + t58;
 
   for (int i = 0; i < 21; ++i)
     if (!isfinite(y[i])) return 1;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <queue>
@@ -243,7 +244,7 @@ int ExprGraph::make_add(std::vector<int> args) {
   std::vector<double> constants;
   for (int a : args) {
     const Node& n = nodes_[a];
-    if (n.op == Op::kAdd) {
+    if (n.op == Op::kAdd && a >= opaque_below_) {
       for (int b : n.args) {
         if (nodes_[b].op == Op::kNumber) constants.push_back(nodes_[b].value);
         else flat.push_back(b);
@@ -409,7 +410,7 @@ int ExprGraph::make_mul(std::vector<int> args) {
   std::vector<double> numbers;
   for (int a : args) {
     const Node& n = nodes_[a];
-    if (n.op == Op::kMul) {
+    if (n.op == Op::kMul && a >= opaque_below_) {
       for (int b : n.args) {
         if (nodes_[b].op == Op::kNumber) numbers.push_back(nodes_[b].value);
         else flat.push_back(b);
@@ -1034,12 +1035,128 @@ void ExprGraph::rebuild(const std::vector<char>* rewritten) {
   }
 }
 
-void ExprGraph::optimise() {
+int ExprGraph::distribute_sums() {
+  const int original = static_cast<int>(nodes_.size());
+  std::vector<int> uses(original, 0);
+  for (int i = 0; i < original; ++i)
+    for (int a : nodes_[i].args) ++uses[a];
+  for (int o : outputs_) ++uses[o];
+  int count = 0;
+  // A term as (factors, coefficient): a product used once is split, anything else is one
+  // factor. Factors are node ids of the new graph part (ids < original are old nodes kept).
+  struct Term {
+    std::vector<int> factors;  // sorted
+    double coeff = 1.0;
+  };
+  std::function<int(std::vector<Term>)> sum_of = [&](std::vector<Term> terms) -> int {
+    std::vector<int> out;
+    while (!terms.empty()) {
+      std::map<int, int> freq;
+      for (const Term& t : terms) {
+        for (std::size_t i = 0; i < t.factors.size(); ++i)
+          if (i == 0 || t.factors[i] != t.factors[i - 1]) ++freq[t.factors[i]];
+      }
+      int best = -1, best_n = 1;
+      for (const auto& [f, n] : freq)
+        if (n > best_n) {
+          best = f;
+          best_n = n;
+        }
+      if (best < 0) {
+        for (Term& t : terms) {
+          if (t.coeff != 1.0) t.factors.push_back(number(t.coeff));
+          out.push_back(make_mul(std::move(t.factors)));
+        }
+        break;
+      }
+      std::vector<Term> inner, rest;
+      for (Term& t : terms) {
+        auto it = std::find(t.factors.begin(), t.factors.end(), best);
+        if (it == t.factors.end()) {
+          rest.push_back(std::move(t));
+          continue;
+        }
+        t.factors.erase(it);
+        inner.push_back(std::move(t));
+      }
+      ++count;
+      out.push_back(make_mul({best, sum_of(std::move(inner))}));
+      terms = std::move(rest);
+    }
+    return make_add(std::move(out));
+  };
+  std::vector<int> map(original, -1);
+  for (int& root : outputs_) {
+    std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+    while (!stack.empty()) {
+      const int id = stack.back().first;
+      if (map[id] >= 0) {
+        stack.pop_back();
+        continue;
+      }
+      const std::size_t next = stack.back().second;
+      if (next < nodes_[id].args.size()) {
+        ++stack.back().second;
+        const int child = nodes_[id].args[next];
+        if (map[child] < 0) stack.push_back({child, 0});
+        continue;
+      }
+      stack.pop_back();
+      const Node n = nodes_[id];  // copy: the constructors may reallocate nodes_
+      if (n.op != Op::kAdd) {
+        std::vector<int> args;
+        bool same = true;
+        for (int a : n.args) {
+          args.push_back(map[a]);
+          same = same && map[a] == a;
+        }
+        map[id] = same ? id : remake(n, std::move(args));
+        continue;
+      }
+      std::vector<Term> terms;
+      for (int a : n.args) {
+        Term t;
+        const int m = map[a];
+        if (nodes_[a].op == Op::kMul && uses[a] == 1 && nodes_[m].op == Op::kMul) {
+          for (int f : nodes_[m].args) {
+            if (nodes_[f].op == Op::kNumber) t.coeff *= nodes_[f].value;
+            else t.factors.push_back(f);
+          }
+        } else if (nodes_[m].op == Op::kNumber) {
+          t.coeff = nodes_[m].value;
+        } else {
+          t.factors.push_back(m);
+        }
+        std::sort(t.factors.begin(), t.factors.end());
+        terms.push_back(std::move(t));
+      }
+      map[id] = sum_of(std::move(terms));
+    }
+    root = map[root];
+  }
+  return count;
+}
+
+void ExprGraph::optimise(bool distribute) {
   canonicalise();
   std::vector<char> rewritten;
   factor_sums(&rewritten);
   rebuild(&rewritten);
   canonicalise();
+  if (distribute) {
+    // Twice, with the whole-sum factoring between: a factoring can leave a sum whose terms
+    // all share a factor, and the second pass finds what that exposes (bicycle_relax
+    // step_jacobians: 6,224 operations after one pass, 6,108 after two, 6,120 after three).
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass > 0) {
+        factor_sums(&rewritten);
+        rebuild(&rewritten);
+        canonicalise();
+      }
+      distribute_sums();
+      canonicalise();
+    }
+  }
   extract_shared_pairs();
 }
 

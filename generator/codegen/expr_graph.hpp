@@ -83,11 +83,16 @@ class ExprGraph {
   // used by that sum alone are split. Returns the number of sums rewritten; marks them in
   // `rewritten_nodes` if given.
   int factor_sums(std::vector<char>* rewritten_nodes = nullptr);
+  // Distributes common factors out of parts of sums, greedily, the factor that the most
+  // terms share first: a x + a y + b z -> a (x + y) + b z, and so on inside (x + y). Only
+  // products used by that sum alone are split. Re-creates the outputs through the
+  // constructors; returns the number of factorings. Needs a canonicalised graph.
+  int distribute_sums();
   // Re-creates the graph through the simplifying constructors (after in-place rewrites):
   // every node, or with `rewritten`, those nodes and the ones above a node that changed.
   void rebuild(const std::vector<char>* rewritten = nullptr);
   // canonicalise, factor_sums, rebuild, canonicalise, extract_shared_pairs.
-  void optimise();
+  void optimise(bool distribute = false);
 
   int number(double v);
   int symbol(int id);
@@ -104,6 +109,12 @@ class ExprGraph {
   // the node to the symbols, accumulating adjoints. Memoised per (node, vars).
   std::vector<int> gradient(int node, const std::vector<int>& vars);
   enum class JacobianMode { kForward, kReverse, kElimination };
+  // The Jacobian differentiated on the code list of `f` rather than on its flattened graph:
+  // f alone is optimised (CSE, pair extraction), its temporaries become vertices that the
+  // constructors do not flatten into their users, the Jacobian is formed there in `mode`, and
+  // the entries are brought back into this graph (flattened again, as any expression). See
+  // jacobian_elimination.cpp for why.
+  std::vector<int> jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars, JacobianMode mode);
   // Column-major Jacobian d f[i] / d vars[j]: forward mode (derivative() of every entry,
   // one sweep per variable), reverse mode (gradient() of every output) or vertex
   // elimination in Markowitz order (jacobian_by_elimination). All give the same values;
@@ -142,6 +153,11 @@ class ExprGraph {
 
  private:
   int convert(const GiNaC::ex& e);
+  // Copies node `root` of `src` (and what it depends on) into this graph; `map` holds the
+  // copies made so far (src node -> node here, -1 none). `structural`: through make(), which
+  // keeps a product inside a product (src may be an optimised graph, whose pair nodes are
+  // such); otherwise through the simplifying constructors.
+  int import(const ExprGraph& src, int root, std::vector<int>& map, bool structural);
   int make(Node n);  // hash-conses; sorts args of commutative ops by fingerprint; folds constants
   int make_add(std::vector<int> args);
   int make_mul(std::vector<int> args);
@@ -179,6 +195,9 @@ class ExprGraph {
   void clear_interned();
 
   SymbolResolver resolver_;
+  // make_add and make_mul flatten only arguments with ids from here on: nodes below it are
+  // the temporaries of a code list (jacobian_on_code), kept whole as vertices.
+  int opaque_below_ = 0;
   std::vector<Node> nodes_;
   std::vector<int> outputs_;
   // The hash-consing table: node ids in open-addressed slots (linear probing, a power-of-two

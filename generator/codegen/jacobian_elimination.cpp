@@ -149,4 +149,103 @@ std::vector<int> ExprGraph::jacobian_by_elimination(const std::vector<int>& f, c
   return jac;
 }
 
+int ExprGraph::import(const ExprGraph& src, int root, std::vector<int>& map, bool structural) {
+  if (map.size() < src.nodes_.size()) map.resize(src.nodes_.size(), -1);
+  std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+  while (!stack.empty()) {
+    const int id = stack.back().first;
+    if (map[id] >= 0) {
+      stack.pop_back();
+      continue;
+    }
+    const Node& n = src.nodes_[id];
+    const std::size_t next = stack.back().second;
+    if (next < n.args.size()) {
+      ++stack.back().second;
+      if (map[n.args[next]] < 0) stack.push_back({n.args[next], 0});
+      continue;
+    }
+    stack.pop_back();
+    std::vector<int> args;
+    args.reserve(n.args.size());
+    for (int a : n.args) args.push_back(map[a]);
+    if (!structural) {
+      map[id] = remake(n, std::move(args));
+    } else if (is_commutative(n.op) && args.size() == 1) {
+      map[id] = args[0];
+    } else {
+      Node m;
+      m.op = n.op;
+      m.payload = n.payload;
+      m.value = n.value;
+      m.args = std::move(args);
+      map[id] = make(std::move(m));
+    }
+  }
+  return map[root];
+}
+
+std::vector<int> ExprGraph::jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars,
+                                             JacobianMode mode) {
+  // The code list: f alone, through the optimisation every kernel gets.
+  ExprGraph code = extract(f);
+  code.optimise(true);
+  // Made consistent again (the pair extraction rewrites argument lists in place and appends
+  // pair nodes after their users), with every node of the code list opaque.
+  ExprGraph lin(resolver_);
+  std::vector<int> map;
+  std::vector<int> roots;
+  {
+    // Products of more than two factors as chains of binary products, the factors that do
+    // not depend on the variables first (one node: the partial of the rest by it).
+    const std::vector<char> dep = code.dependence(code.outputs_, vars);
+    map.assign(code.nodes_.size(), -1);
+    for (int root : code.outputs_) {
+      std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+      while (!stack.empty()) {
+        const int id = stack.back().first;
+        if (map[id] >= 0) {
+          stack.pop_back();
+          continue;
+        }
+        const Node& n = code.nodes_[id];
+        const std::size_t next = stack.back().second;
+        if (next < n.args.size()) {
+          ++stack.back().second;
+          if (map[n.args[next]] < 0) stack.push_back({n.args[next], 0});
+          continue;
+        }
+        stack.pop_back();
+        if (n.op == Op::kMul && n.args.size() > 2) {
+          std::vector<int> indep, depend;
+          for (int a : n.args) (dep[a] == 2 ? depend : indep).push_back(map[a]);
+          lin.sort_args(indep);
+          lin.sort_args(depend);
+          std::vector<int> chain = indep;
+          chain.insert(chain.end(), depend.begin(), depend.end());
+          int acc = chain[0];
+          for (std::size_t i = 1; i < chain.size(); ++i) {
+            Node m;
+            m.op = Op::kMul;
+            m.args = {acc, chain[i]};
+            acc = lin.make(std::move(m));
+          }
+          map[id] = acc;
+          continue;
+        }
+        map[id] = lin.import(code, id, map, true);
+      }
+      roots.push_back(map[root]);
+    }
+  }
+  lin.opaque_below_ = static_cast<int>(lin.nodes_.size());
+  const std::vector<int> jac = lin.jacobian(roots, vars, mode);
+  lin.opaque_below_ = 0;
+  std::vector<int> back;
+  std::vector<int> out;
+  out.reserve(jac.size());
+  for (int e : jac) out.push_back(import(lin, e, back, false));
+  return out;
+}
+
 }  // namespace bikegen::codegen

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 #include <set>
@@ -36,6 +37,23 @@ long operations_before_cse(const ExprGraph& g, const std::vector<int>& roots) {
 }
 
 constexpr int kKindStride = 1 << 20;
+
+// Optimises `g` twice, as it is and with sums distributed (ExprGraph::distribute_sums), and
+// keeps the one with fewer operations once printed: the plain one on a tie, so that a kernel
+// the distribution does not help stays as it was. (Distributing takes the tyred bicycle's
+// step_jacobians from 6,495 to 6,108 operations, but gives some small kernels a few more,
+// e.g. wheel_vax's forcing_jac_q_u_z 1,108 -> 1,130.) Returns the kept graph's code.
+PrintedKernel optimise_fewest(ExprGraph& g, const std::vector<OutputArray>& layout,
+                              const std::function<std::string(int)>& symbol_name) {
+  ExprGraph distributed = g;
+  g.optimise(false);
+  PrintedKernel plain = print_c(g, layout, symbol_name);
+  distributed.optimise(true);
+  PrintedKernel code = print_c(distributed, layout, symbol_name);
+  if (code.ops.total() >= plain.ops.total()) return plain;
+  g = std::move(distributed);
+  return code;
+}
 }
 
 std::string symbol_argument(SymbolKind kind) {
@@ -196,14 +214,18 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
     const std::vector<OutputArray> layout{{j.trial_array, 0, static_cast<int>(j.f.size() * j.vars.size()), true}};
     auto trial = [&](const std::vector<int>& entries, std::optional<ExprGraph>& g) {
       g.emplace(model.extract(entries));
-      g->optimise();
-      return print_c(*g, layout, symbol_name);
+      return optimise_fewest(*g, layout, symbol_name);
     };
     std::vector<std::vector<int>> candidates;
     std::vector<long> raw;
     for (auto mode : {ExprGraph::JacobianMode::kForward, ExprGraph::JacobianMode::kReverse,
                       ExprGraph::JacobianMode::kElimination}) {
       candidates.push_back(model.jacobian(j.f, j.vars, mode));
+      raw.push_back(operations_before_cse(model, candidates.back()));
+    }
+    for (auto mode : {ExprGraph::JacobianMode::kForward, ExprGraph::JacobianMode::kReverse,
+                      ExprGraph::JacobianMode::kElimination}) {
+      candidates.push_back(model.jacobian_on_code(j.f, j.vars, mode));
       raw.push_back(operations_before_cse(model, candidates.back()));
     }
     const long fewest = *std::min_element(raw.begin(), raw.end());
@@ -265,8 +287,9 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       row0 += j.f.size();
     }
     ExprGraph gj = model.extract(joint_roots);
-    gj.optimise();
-    if (print_c(gj, layouts[k], symbol_name).ops.total() < print_c(*graphs[k], layouts[k], symbol_name).ops.total()) {
+    const long joint_ops = optimise_fewest(gj, layouts[k], symbol_name).ops.total();
+    const long separate_ops = print_c(*graphs[k], layouts[k], symbol_name).ops.total();
+    if (joint_ops < separate_ops) {
       graphs[k].emplace(std::move(gj));
       roots = std::move(joint_roots);
     }
@@ -292,7 +315,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
         graphs[k].emplace(*jacobians[arrays[k][0].jacobian].trial_graph);
       } else {
         graphs[k].emplace(model.extract(roots));
-        graphs[k]->optimise();
+        optimise_fewest(*graphs[k], layouts[k], symbol_name);
         try_joint_elimination(k, roots);
       }
       if (!baked) hoisting.hoist(*graphs[k]);
@@ -353,8 +376,7 @@ std::vector<GeneratedKernel> generate_kernels(const std::vector<KernelSpec>& spe
       gk.code.stored.emplace_back();
     } else {
       ExprGraph g = hoisting.graph().extract(terms);
-      g.optimise();
-      gk.code = print_c(g, layout, symbol_name);
+      gk.code = optimise_fewest(g, layout, symbol_name);
     }
     for (int id : gk.code.used_symbols)
       if (id == -1 || is_parameter_term(id) || info_of(id).kind != SymbolKind::kParameter)

@@ -185,6 +185,7 @@ struct Checked {
   long nonzero = 0;
   double worst = 0;            // max |graph - GiNaC| / bound
   double worst_bound_rel = 0;  // max bound / max(|GiNaC| of the Jacobian), over entries
+  long factorings = 0;         // by distribute_sums, so that a test knows it was exercised
 };
 
 // Compares the Jacobian of problem.f by problem.vars formed on the graph (forward mode,
@@ -200,10 +201,21 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
   const auto forward = g.jacobian(f, vars, ExprGraph::JacobianMode::kForward);
   const auto reverse = g.jacobian(f, vars, ExprGraph::JacobianMode::kReverse);
   const auto eliminated = g.jacobian(f, vars, ExprGraph::JacobianMode::kElimination);
+  // Differentiated on the code list of f (its CSE temporaries kept whole as vertices).
+  const auto forward_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kForward);
+  const auto reverse_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kReverse);
+  const auto eliminated_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kElimination);
   // What the generator emits: identities at generic points made exact (every mode).
   const auto simplified_forward = g.simplify_identities(forward);
   const auto simplified_reverse = g.simplify_identities(reverse);
   const auto simplified_eliminated = g.simplify_identities(eliminated);
+  // And with common factors distributed out of its sums (a graph of its own, numbered so
+  // that every node follows its arguments, as evaluate() needs).
+  ExprGraph distributed = g.extract(simplified_eliminated);
+  distributed.canonicalise();
+  const int factorings = distributed.distribute_sums();
+  distributed.canonicalise();
+  const std::vector<int> distributed_entries = distributed.outputs();
   std::vector<ex> reference;  // GiNaC's diff, column-major
   for (const auto& v : pb.vars)
     for (const auto& e : pb.f) reference.push_back(e.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
@@ -222,6 +234,7 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
       if (s < 12) where += buf;
     }
     const std::vector<Value> val = evaluate(g, at);
+    const std::vector<Value> val_distributed = evaluate(distributed, at);
     // The values themselves first: they check the evaluator the derivatives are judged by.
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double ref = ginac_value(pb.f[i], exact_at);
@@ -251,8 +264,12 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
             std::make_pair("elimination", &eliminated),
             std::make_pair("forward simplified", &simplified_forward),
             std::make_pair("reverse simplified", &simplified_reverse),
-            std::make_pair("elimination simplified", &simplified_eliminated)}) {
-        const Value& x = val[(*jac)[e]];
+            std::make_pair("elimination simplified", &simplified_eliminated),
+            std::make_pair("forward on the code list", &forward_on_code),
+            std::make_pair("reverse on the code list", &reverse_on_code),
+            std::make_pair("elimination on the code list", &eliminated_on_code),
+            std::make_pair("elimination, sums distributed", &distributed_entries)}) {
+        const Value& x = jac == &distributed_entries ? val_distributed[(*jac)[e]] : val[(*jac)[e]];
         const double err = std::fabs(x.v - ref);
         double bound = 2 * x.err;
         if (!(err <= bound)) bound += 2 * ginac_error(reference[e], pb.all_symbols, point, ref);
@@ -268,6 +285,7 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
       }
     }
   }
+  st.factorings += factorings;
   return failures;
 }
 
@@ -324,12 +342,41 @@ TEST_F(Functions, JacobianOnTheGraphEqualsGinacDiffAtRandomPoints) {
   Checked st;
   const std::string failures = compare(pb_, points, st);
   EXPECT_TRUE(failures.empty()) << failures;
-  EXPECT_EQ(st.entries, 40L * 17 * 3);  // each in six forms
+  EXPECT_EQ(st.entries, 40L * 17 * 3);  // each in ten forms
+  EXPECT_GT(st.factorings, 0);  // the distributed form differs from the plain one
   EXPECT_GT(st.nonzero, st.entries / 2);
   // The bound is a rounding bound: a few hundred ulps of the Jacobian's size at most.
   EXPECT_LT(st.worst_bound_rel, 1e-13);
   std::printf("functions: %ld entries, %ld non-zero, worst |graph - GiNaC| / bound %.3g, worst bound %.3g "
               "of the largest entry\n", st.entries, st.nonzero, st.worst, st.worst_bound_rel);
+}
+
+// a x + a y + b w + b w c + 3: a and b distributed out of the parts of the sum they
+// share, then w inside b's part; with b w c used elsewhere too, that product stays whole
+// and only a is distributed. Values are kept.
+TEST_F(Functions, DistributeSumsFactorsPartsOfSums) {
+  const ex a = x_ + 1, b = y_ + 2;
+  const ex sum = a * x_ + a * y_ + b * w_ + b * w_ * c_ + 3;
+  const double x = 0.3, y = -0.7, w = 1.1, c = 0.45;
+  const std::map<int, double> at{{1, x}, {2, y}, {3, w}, {4, c}};
+  const double expected = (x + 1) * x + (x + 1) * y + (y + 2) * w + (y + 2) * w * c + 3;
+  for (bool shared : {false, true}) {
+    ExprGraph g(pb_.resolve);
+    g.add_output(sum);
+    if (shared) g.add_output(GiNaC::sin(b * w_ * c_));
+    g.canonicalise();
+    EXPECT_EQ(g.distribute_sums(), shared ? 1 : 3);
+    g.canonicalise();
+    const Node& n = g.node(g.outputs()[0]);
+    ASSERT_EQ(n.op, Op::kAdd);
+    // a (x + y), b w (1 + c) and 3; or a (x + y), b w, b w c and 3.
+    EXPECT_EQ(n.args.size(), shared ? 4u : 3u);
+    const std::vector<Value> val = evaluate(g, at);
+    EXPECT_NEAR(val[g.outputs()[0]].v, expected, 1e-14);
+    if (shared) {
+      EXPECT_NEAR(val[g.outputs()[1]].v, std::sin((y + 2) * w * c), 1e-15);
+    }
+  }
 }
 
 TEST_F(Functions, JacobianAtTheKinksIsTheStatedOne) {

@@ -113,8 +113,9 @@ class ExprGraph {
   // f alone is optimised (CSE, pair extraction), its temporaries become vertices that the
   // constructors do not flatten into their users, the Jacobian is formed there in `mode`, and
   // the entries are brought back into this graph (flattened again, as any expression). See
-  // jacobian_elimination.cpp for why.
-  std::vector<int> jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars, JacobianMode mode);
+  // jacobian_elimination.cpp for why. One code list, one Jacobian per mode of `modes`.
+  std::vector<std::vector<int>> jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars,
+                                                 const std::vector<JacobianMode>& modes);
   // Column-major Jacobian d f[i] / d vars[j]: forward mode (derivative() of every entry,
   // one sweep per variable), reverse mode (gradient() of every output) or vertex
   // elimination in Markowitz order (jacobian_by_elimination). All give the same values;

@@ -185,8 +185,8 @@ int ExprGraph::import(const ExprGraph& src, int root, std::vector<int>& map, boo
   return map[root];
 }
 
-std::vector<int> ExprGraph::jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars,
-                                             JacobianMode mode) {
+std::vector<std::vector<int>> ExprGraph::jacobian_on_code(const std::vector<int>& f, const std::vector<int>& vars,
+                                                          const std::vector<JacobianMode>& modes) {
   // The code list: f alone, through the optimisation every kernel gets.
   ExprGraph code = extract(f);
   code.optimise(true);
@@ -238,13 +238,17 @@ std::vector<int> ExprGraph::jacobian_on_code(const std::vector<int>& f, const st
       roots.push_back(map[root]);
     }
   }
-  lin.opaque_below_ = static_cast<int>(lin.nodes_.size());
-  const std::vector<int> jac = lin.jacobian(roots, vars, mode);
-  lin.opaque_below_ = 0;
-  std::vector<int> back;
-  std::vector<int> out;
-  out.reserve(jac.size());
-  for (int e : jac) out.push_back(import(lin, e, back, false));
+  const int code_nodes = static_cast<int>(lin.nodes_.size());
+  std::vector<std::vector<int>> out;
+  std::vector<int> back;  // lin node -> node here, shared by the modes
+  for (JacobianMode mode : modes) {
+    lin.opaque_below_ = code_nodes;
+    const std::vector<int> jac = lin.jacobian(roots, vars, mode);
+    lin.opaque_below_ = 0;
+    out.emplace_back();
+    out.back().reserve(jac.size());
+    for (int e : jac) out.back().push_back(import(lin, e, back, false));
+  }
   return out;
 }
 

@@ -202,9 +202,12 @@ std::string compare(const Problem& pb, const std::vector<std::vector<double>>& p
   const auto reverse = g.jacobian(f, vars, ExprGraph::JacobianMode::kReverse);
   const auto eliminated = g.jacobian(f, vars, ExprGraph::JacobianMode::kElimination);
   // Differentiated on the code list of f (its CSE temporaries kept whole as vertices).
-  const auto forward_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kForward);
-  const auto reverse_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kReverse);
-  const auto eliminated_on_code = g.jacobian_on_code(f, vars, ExprGraph::JacobianMode::kElimination);
+  const auto on_code = g.jacobian_on_code(
+      f, vars,
+      {ExprGraph::JacobianMode::kForward, ExprGraph::JacobianMode::kReverse, ExprGraph::JacobianMode::kElimination});
+  const auto& forward_on_code = on_code[0];
+  const auto& reverse_on_code = on_code[1];
+  const auto& eliminated_on_code = on_code[2];
   // What the generator emits: identities at generic points made exact (every mode).
   const auto simplified_forward = g.simplify_identities(forward);
   const auto simplified_reverse = g.simplify_identities(reverse);

@@ -22,6 +22,14 @@
 // aligning moment Mz = -tp Fy), a steering damper, aerodynamic drag and lift at a centre of
 // pressure on the rear frame, and a torque on the front wheel (braking) beside the rear one.
 // With rho = tp = 0, no damper and no air (its defaults) it is the tyred bicycle, term for term.
+//
+// The model `motorcycle_rider` is the motorcycle with the rider's upper body U as a fifth body,
+// hinged to the rear frame B about an axis parallel to B's x axis through the saddle hinge
+// (xL, zL), leaning phiL relative to B (positive to the right), held by a passive spring
+// k_lean and damper c_lean and driven by the rider's lean torque T_lean (on U, reaction on B).
+// The benchmark's rear-frame parameters keep their meaning (the whole rear frame with the whole
+// rider); the upper body (mU, xU, zU, IU..) is given at phiL = 0 and subtracted from them by the
+// parallel-axis theorem, so at phiL = 0 B and U together are the benchmark's rear frame.
 #include "core/nonsmooth.hpp"
 
 #include <cmath>
@@ -55,7 +63,14 @@ Mat3 benchmark_inertia(const ex& xx, const ex& yy, const ex& zz, const ex& xz) {
   return I;
 }
 
-ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name, bool motorcycle = false) {
+// Which machine make_bicycle builds: the tyred bicycle, the motorcycle, or the motorcycle with
+// a leaning rider.
+enum class Machine { kBicycle, kMotorcycle, kMotorcycleRider };
+
+ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
+                             Machine machine = Machine::kBicycle) {
+  const bool motorcycle = machine != Machine::kBicycle;
+  const bool rider = machine == Machine::kMotorcycleRider;
   auto reg = std::make_shared<SymbolRegistry>();
   SymbolRegistry& R = *reg;
   using benchmark::value;
@@ -80,6 +95,12 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   const ex delta_rate = R.speed("delta_rate", "rad/s", "steer rate");
   const ex omegaR = R.speed("omegaR", "rad/s", "rear wheel spin rate relative to the rear frame");
   const ex omegaF = R.speed("omegaF", "rad/s", "front wheel spin rate relative to the front frame");
+  // The rider's upper body: its lean relative to the rear frame, last in q and in u.
+  ex phiL = 0, phiL_rate = 0;
+  if (rider) {
+    phiL = R.coordinate("phiL", "rad", "rider upper-body lean relative to the rear frame, positive to the right");
+    phiL_rate = R.speed("phiL_rate", "rad/s", "rider upper-body lean rate relative to the rear frame");
+  }
 
   tyre::SlipStates stR, stF;
   if (variant == tyre::SlipVariant::kRelaxation) {
@@ -93,6 +114,10 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   const ex T_drive = R.input("T_drive", "N*m", "drive torque on the rear wheel, positive forward");
   const ex T_front = motorcycle ? ex(R.input("T_front", "N*m", "torque on the front wheel, positive forward (negative brakes)"))
                                 : ex(0);
+  const ex T_lean = rider ? ex(R.input("T_lean", "N*m",
+                                       "rider's lean torque on the upper body about the hinge axis, positive "
+                                       "leaning it right (reaction on the rear frame)"))
+                          : ex(0);
 
   // ---- Parameters: the benchmark's 25 and g, under its names ---------------------------
   // (models/benchmark_parameters.cpp declares them, in the benchmark's axes.)
@@ -134,6 +159,35 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
     xA = R.parameter("xA", "m", "aerodynamic centre of pressure, x (benchmark axes)", xB0);
     zA = R.parameter("zA", "m", "aerodynamic centre of pressure, z (benchmark axes)", zB0);
   }
+  // The rider's upper body, at phiL = 0 in the benchmark's axes. The defaults are assumed
+  // values, not a literature set: 40 kg of the benchmark rider (trunk, head and arms, about
+  // the usual 55-60 % of body mass) with its hip on the saddle at (0.2, -0.9), the trunk
+  // inclined 40 degrees forward, its centre of mass 0.3 m from the hip, and the inertia of a
+  // slender body (1.4 kg m^2 across, 0.4 along the trunk) turned by that inclination. With
+  // them the remaining rear frame (45 kg) has principal moments 1.3, 4.3, 5.0 kg m^2.
+  ex mU = 0, xU = 0, zU = 0, IUxx = 0, IUyy = 0, IUzz = 0, IUxz = 0, xL = 0, zL = 0, k_lean = 0, c_lean = 0;
+  if (rider) {
+    mU = R.parameter("mU", "kg", "rider upper-body mass, part of mB (assumed default)", 40.0,
+                     ParameterRange::positive());
+    xU = R.parameter("xU", "m", "rider upper-body centre of mass at phiL = 0, x (benchmark axes; assumed default)",
+                     0.39);
+    zU = R.parameter("zU", "m", "rider upper-body centre of mass at phiL = 0, z (benchmark axes; assumed default)",
+                     -1.13);
+    IUxx = R.parameter("IUxx", "kg*m^2", "rider upper-body inertia about its centre of mass, xx (benchmark axes; "
+                       "assumed default)", 1.0, ParameterRange::non_negative());
+    IUyy = R.parameter("IUyy", "kg*m^2", "rider upper-body inertia, yy (assumed default)", 1.4,
+                       ParameterRange::non_negative());
+    IUzz = R.parameter("IUzz", "kg*m^2", "rider upper-body inertia, zz (assumed default)", 0.8,
+                       ParameterRange::non_negative());
+    IUxz = R.parameter("IUxz", "kg*m^2", "rider upper-body inertia, xz (benchmark sign and axes; assumed default)",
+                       0.5);
+    xL = R.parameter("xL", "m", "rider lean hinge point (saddle), x (benchmark axes; assumed default)", 0.2);
+    zL = R.parameter("zL", "m", "rider lean hinge point (saddle), z (benchmark axes; assumed default)", -0.9);
+    k_lean = R.parameter("k_lean", "N*m/rad", "rider lean stiffness between upper body and rear frame (assumed "
+                         "default)", 1000.0, ParameterRange::non_negative());
+    c_lean = R.parameter("c_lean", "N*m*s/rad", "rider lean damping between upper body and rear frame (assumed "
+                         "default)", 40.0, ParameterRange::non_negative());
+  }
 
   // ---- Kinematics ------------------------------------------------------------------------
   const Vec3 omega_B(wx, wy, wz);
@@ -143,6 +197,7 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   const Vec3 centre_rate = R_NB * v_B;
   std::vector<ex> qdot{centre_rate[0], centre_rate[1], centre_rate[2], qrate[0], qrate[1],
                        qrate[2], qrate[3], delta_rate, omegaR, omegaF};
+  if (rider) qdot.push_back(phiL_rate);
   mech::TimeDerivative dt(R, qdot);
 
   Frame N("N");
@@ -181,10 +236,41 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   const Vec3 p_F = position(Vector(B, r_axis) + Vector(H, r_axis_F));
   const Vec3 p_Hcom = position(Vector(B, r_axis) + Vector(H, r_axis_Hcom));
 
+  // ---- The rider's upper body ----------------------------------------------------------------
+  // U leans phiL about B's x axis (positive to the right is a positive rotation about x forward
+  // in these axes too). The remaining rear frame is the benchmark's rear frame less U, by the
+  // parallel-axis theorem in the benchmark's axes: with d the offset of a centre of mass from
+  // the whole rear frame's, a mass m adds m (dz^2, dx^2 + dz^2, dx^2) to (xx, yy, zz) and
+  // -m dx dz to the xz product.
+  Frame U("U", B, mech::rotation_x(phiL), Vec3(phiL_rate, 0, 0));
+  const Vec3 r_hinge(xL, 0, -zL - rR);
+  const Vec3 r_hinge_Ucom(xU - xL, 0, -(zU - zL));  // in U, fixed
+  const Vector w_U = mech::angular_velocity(U);
+  const Vector v_Ucom = point_velocity(r_hinge) + mech::cross(w_U, Vector(U, r_hinge_Ucom));
+  const Vec3 p_Ucom = position(Vector(B, r_hinge) + Vector(U, r_hinge_Ucom));
+  ex m_rear = mB, x_rear = xB, z_rear = zB, I_rear_xx = IBxx, I_rear_yy = IByy, I_rear_zz = IBzz, I_rear_xz = IBxz;
+  Vec3 r_rear = r_Bcom, p_rear = p_Bcom;
+  Vector v_rear = v_Bcom;
+  if (rider) {
+    m_rear = mB - mU;
+    x_rear = (mB * xB - mU * xU) / m_rear;
+    z_rear = (mB * zB - mU * zU) / m_rear;
+    const ex dUx = xU - xB, dUz = zU - zB, drx = x_rear - xB, drz = z_rear - zB;
+    I_rear_xx = IBxx - IUxx - mU * dUz * dUz - m_rear * drz * drz;
+    I_rear_yy = IByy - IUyy - mU * (dUx * dUx + dUz * dUz) - m_rear * (drx * drx + drz * drz);
+    I_rear_zz = IBzz - IUzz - mU * dUx * dUx - m_rear * drx * drx;
+    I_rear_xz = IBxz - IUxz + mU * dUx * dUz + m_rear * drx * drz;
+    r_rear = Vec3(x_rear, 0, -z_rear - rR);
+    p_rear = position(Vector(B, r_rear));
+    v_rear = point_velocity(r_rear);
+  }
+
   // ---- Bodies ----------------------------------------------------------------------------
   auto body = [&](const char* nm, const Frame& f, const ex& m, const Mat3& I, const Vec3& pos,
                   const Vector& vel) { return mech::RigidBody{nm, &f, m, I, Vector(N, pos), vel, Vec3(), false}; };
-  mech::RigidBody rear_frame = body("B", B, mB, benchmark_inertia(IBxx, IByy, IBzz, IBxz), p_Bcom, v_Bcom);
+  mech::RigidBody rear_frame =
+      body("B", B, m_rear, benchmark_inertia(I_rear_xx, I_rear_yy, I_rear_zz, I_rear_xz), p_rear, v_rear);
+  mech::RigidBody upper_body = body("U", U, mU, benchmark_inertia(IUxx, IUyy, IUzz, IUxz), p_Ucom, v_Ucom);
   mech::RigidBody rear_wheel = body("R", B, mR, Mat3::diagonal(IRxx, IRyy, IRxx), O_R, v_R);
   rear_wheel.spins = true;
   rear_wheel.spin_omega = omega_B + Vec3(0, omegaR, 0);
@@ -205,7 +291,9 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
 
   // ---- Kane's equations ----------------------------------------------------------------
   mech::KaneMethod kane(R, dt);
-  for (const auto* b : {&rear_frame, &rear_wheel, &front_frame, &front_wheel}) {
+  std::vector<const mech::RigidBody*> bodies{&rear_frame, &rear_wheel, &front_frame, &front_wheel};
+  if (rider) bodies.push_back(&upper_body);
+  for (const auto* b : bodies) {
     kane.add_body(*b);
     kane.add_force(b->com_velocity, Vector(N, Vec3(0, 0, -b->mass * g)));
   }
@@ -241,6 +329,13 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
     const Vec3 air = (-drag / heading_norm) * heading_dir + Vec3(0, 0, lift);
     kane.add_force(point_velocity(r_pressure), Vector(N, air));
   }
+  if (rider) {
+    // The hinge: the rider's torque, the lean spring and damper, about the hinge axis (B's x,
+    // U's x) in the sense of phiL, on U and its reaction on B.
+    const ex T_hinge = T_lean - k_lean * phiL - c_lean * phiL_rate;
+    kane.add_torque(w_U, Vector(B, Vec3(T_hinge, 0, 0)));
+    kane.add_torque(w_B, Vector(B, Vec3(-T_hinge, 0, 0)));
+  }
   const mech::KaneEquations eq = kane.equations();
 
   ModelDefinition def = definition_of(name, reg, eq, qdot);
@@ -269,8 +364,7 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   const ex forward_speed = mech::dot(centre_rate, heading_dir) / sqrt(mech::dot(heading_dir, heading_dir));
 
   ex potential = 0;
-  for (const auto* b : {&rear_frame, &rear_wheel, &front_frame, &front_wheel})
-    potential += b->mass * g * b->com_position.c[2];
+  for (const auto* b : bodies) potential += b->mass * g * b->com_position.c[2];
   const ex kinetic = kane.kinetic_energy();
   const ex springs = cR.spring_energy + cF.spring_energy;
 
@@ -305,25 +399,46 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
   def.outputs.push_back({"kinetic_energy", "J", "kinetic energy", kinetic});
   def.outputs.push_back({"potential_energy", "J", "gravitational potential energy", potential});
   def.outputs.push_back({"spring_energy", "J", "energy in the tyres' springs", springs});
-  def.outputs.push_back({"energy", "J", "total energy: kinetic + gravity + tyre springs", kinetic + potential + springs});
+  if (!rider) {
+    def.outputs.push_back(
+        {"energy", "J", "total energy: kinetic + gravity + tyre springs", kinetic + potential + springs});
+  } else {
+    const ex lean_spring = GiNaC::numeric(1, 2) * k_lean * phiL * phiL;
+    def.outputs.push_back({"lean_spring_energy", "J", "energy in the rider's lean spring", lean_spring});
+    def.outputs.push_back({"energy", "J", "total energy: kinetic + gravity + tyre springs + lean spring",
+                           kinetic + potential + springs + lean_spring});
+  }
   if (motorcycle) {
     def.outputs.push_back({"MzR", "N*m", "rear tyre aligning moment about the road normal", cR.horizontal.Mz});
     def.outputs.push_back({"MzF", "N*m", "front tyre aligning moment about the road normal", cF.horizontal.Mz});
     def.outputs.push_back({"drag", "N", "aerodynamic drag", drag});
     def.outputs.push_back({"lift", "N", "aerodynamic lift", lift});
   }
+  if (rider) {
+    def.outputs.push_back({"rider_lean", "rad", "rider upper-body lean relative to the rear frame, positive to the right",
+                           phiL});
+    def.outputs.push_back({"rider_lean_rate", "rad/s", "d(rider_lean)/dt", phiL_rate});
+  }
 
   // Motion cueing: acceleration, specific force and angular velocity/acceleration of the
   // rear frame at the rider-head point, in B's components, for given accelerations u' = a.
+  // With the rider's upper body the head rides on U: the same signals in U's axes (the
+  // rider's, B's at phiL = 0), the head point (xP, zP) given at phiL = 0.
   {
-    const Vector v_head = point_velocity(r_head);
+    const Vec3 r_hinge_head(xP - xL, 0, -(zP - zL));  // in U, fixed (rider only)
+    const Vector v_head = rider ? mech::express(point_velocity(r_hinge) + mech::cross(w_U, Vector(U, r_hinge_head)), U)
+                                : point_velocity(r_head);
     const Vector acc = dt(v_head, true);
     GiNaC::exmap to_a;
     const auto a = R.auxiliary(static_cast<int>(R.size(SymbolKind::kSpeed)));
     for (std::size_t i = 0; i < a.size(); ++i) to_a[R.speed_rate(static_cast<int>(i))] = a[i];
-    const Vec3 gravity_B = mech::transpose(R_NB) * Vec3(0, 0, -g);
+    const Mat3 R_N_head = rider ? R_NB * mech::rotation_x(phiL) : R_NB;
+    const Vec3 gravity_B = mech::transpose(R_N_head) * Vec3(0, 0, -g);
     const Vec3 accel = subs(acc.c, to_a);
-    const Vec3 alpha = subs(Vec3(dt(wx), dt(wy), dt(wz)), to_a);
+    // The head frame's angular velocity in its own components; their time derivative is its
+    // angular acceleration in the same components (omega x omega = 0).
+    const Vec3 w_head = rider ? w_U.c : Vec3(wx, wy, wz);
+    const Vec3 alpha = subs(Vec3(dt(w_head[0]), dt(w_head[1]), dt(w_head[2])), to_a);
     if (!motorcycle) {
       codegen::KernelArray arr;
       arr.name = "head";
@@ -345,24 +460,28 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
       // in the rider's axes, B's) and what its visuals read (the head's place and velocity
       // on the road, N's axes). The specific force is what an accelerometer at the head
       // fixed in B would read: a - g, with a the point's acceleration in N.
-      const Vec3 head_position = position(Vector(B, r_head));
+      const Vec3 head_position =
+          rider ? position(Vector(B, r_hinge) + Vector(U, r_hinge_head)) : position(Vector(B, r_head));
       const Vec3 head_velocity = mech::express(v_head, N).c;
       const char* const axis[3] = {"x", "y", "z"};
       const char* const b_axis[3] = {"rear-frame x axis (forward)", "rear-frame y axis (left)",
                                      "rear-frame z axis (up)"};
+      const char* const u_axis[3] = {"upper-body x axis (forward)", "upper-body y axis (left)",
+                                     "upper-body z axis (up)"};
+      const std::string body_name = rider ? "upper-body" : "rear-frame";
       const char* const own_axis[3] = {"own x axis (forward)", "own y axis (left)", "own z axis (up)"};
       const char* const n_axis[3] = {"road x", "road y (left)", "road z (up)"};
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("f") + axis[i], "m/s^2",
-                                 std::string("head specific force (acceleration - gravity) along the ") + b_axis[i],
+                                 std::string("head specific force (acceleration - gravity) along the ") +
+                                     (rider ? u_axis[i] : b_axis[i]),
                                  accel[i] - gravity_B[i]});
-      const ex w_B_[3] = {wx, wy, wz};
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("w") + axis[i], "rad/s",
-                                 std::string("rear-frame angular velocity about its ") + own_axis[i], w_B_[i]});
+                                 body_name + " angular velocity about its " + own_axis[i], w_head[i]});
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({std::string("alpha") + axis[i], "rad/s^2",
-                                 std::string("rear-frame angular acceleration about its ") + own_axis[i], alpha[i]});
+                                 body_name + " angular acceleration about its " + own_axis[i], alpha[i]});
       for (int i = 0; i < 3; ++i)
         def.head_cues.push_back({axis[i], "m", std::string("head position, ") + n_axis[i], head_position[i]});
       for (int i = 0; i < 3; ++i)
@@ -378,10 +497,15 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
       }
       def.extra_kernels.push_back(
           {"head_cues",
-           "Motion-cueing signals at the rider-head point (xP, zP) for accelerations u' = a: specific "
-           "force = acceleration - gravity [m/s^2] (0-2), angular velocity [rad/s] (3-5) and angular "
-           "acceleration [rad/s^2] (6-8) of the rear frame, all in rear-frame axes (x forward, y left, z "
-           "up); head position [m] (9-11) and velocity [m/s] (12-14) in road axes (x, y, z up).",
+           rider ? "Motion-cueing signals at the rider-head point (xP, zP at phiL = 0), which rides on the "
+                   "rider's upper body, for accelerations u' = a: specific force = acceleration - gravity "
+                   "[m/s^2] (0-2), angular velocity [rad/s] (3-5) and angular acceleration [rad/s^2] (6-8) of "
+                   "the upper body, all in upper-body axes (x forward, y left, z up; the rear frame's at phiL = "
+                   "0); head position [m] (9-11) and velocity [m/s] (12-14) in road axes (x, y, z up)."
+                 : "Motion-cueing signals at the rider-head point (xP, zP) for accelerations u' = a: specific "
+                   "force = acceleration - gravity [m/s^2] (0-2), angular velocity [rad/s] (3-5) and angular "
+                   "acceleration [rad/s^2] (6-8) of the rear frame, all in rear-frame axes (x forward, y left, z "
+                   "up); head position [m] (9-11) and velocity [m/s] (12-14) in road axes (x, y, z up).",
            {arr},
            true});
     }
@@ -405,6 +529,22 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
         "No literature motorcycle parameter set ships with the model yet: the defaults are the benchmark "
         "bicycle's (see the README, Motorcycle).");
   }
+  if (rider) {
+    def.tunable_parameters.insert({"k_lean", "c_lean"});
+    def.title = std::string("Motorcycle with a leaning rider: the Whipple topology on toroidal tyres, ") +
+                tyre::variant_name(variant);
+    def.description =
+        "The motorcycle with the rider's upper body as a fifth rigid body, hinged to the rear frame about "
+        "an axis parallel to its x axis through the saddle hinge (xL, zL): lean phiL relative to the rear "
+        "frame (positive to the right), a passive lean spring k_lean and damper c_lean, and the rider's "
+        "lean torque T_lean as an input (on the upper body, reaction on the rear frame). The benchmark's "
+        "rear-frame parameters are the whole rear frame with the whole rider; the upper body (mU, xU, zU, "
+        "IU..) is given at phiL = 0 and subtracted by the parallel-axis theorem. The head point rides on "
+        "the upper body. Axes x forward, y left, z up; parameters under the benchmark's names and axes.";
+    def.notes.push_back(
+        "The upper-body parameters (mU, xU, zU, IUxx, IUyy, IUzz, IUxz, xL, zL, k_lean, c_lean) default to "
+        "assumed values for the benchmark's rider (see the README, Motorcycle), not a literature set.");
+  }
   return def;
 }
 
@@ -413,7 +553,14 @@ ModelDefinition make_bicycle(tyre::SlipVariant variant, const std::string& name,
 ModelDefinition make_bicycle_relax() { return make_bicycle(tyre::SlipVariant::kRelaxation, "bicycle_relax"); }
 BIKEGEN_REGISTER_MODEL(bicycle_relax, make_bicycle_relax);
 
-ModelDefinition make_motorcycle() { return make_bicycle(tyre::SlipVariant::kRelaxation, "motorcycle", true); }
+ModelDefinition make_motorcycle() {
+  return make_bicycle(tyre::SlipVariant::kRelaxation, "motorcycle", Machine::kMotorcycle);
+}
 BIKEGEN_REGISTER_MODEL(motorcycle, make_motorcycle);
+
+ModelDefinition make_motorcycle_rider() {
+  return make_bicycle(tyre::SlipVariant::kRelaxation, "motorcycle_rider", Machine::kMotorcycleRider);
+}
+BIKEGEN_REGISTER_MODEL(motorcycle_rider, make_motorcycle_rider);
 
 }  // namespace bikegen::models

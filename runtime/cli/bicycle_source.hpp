@@ -11,15 +11,81 @@
 
 #include "bicycle_relax.hpp"
 #include "motorcycle.hpp"
+#include "motorcycle_rider.hpp"
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace bikedyn::cli {
+
+// The models built on the motorcycle (toroidal tyres, trail, damper, air): the motorcycle and
+// the motorcycle with a leaning rider.
+template <class Model>
+inline constexpr bool kIsMotorcycle =
+    std::is_same_v<Model, models::Motorcycle> || std::is_same_v<Model, models::MotorcycleRider>;
+
+// The rider's upper body of motorcycle_rider: a mass inside the rear frame's, a stiffness and a
+// damping that are not negative, and what remains of the rear frame when the upper body is
+// taken out of it (the model's own parallel-axis split, generator/models/bicycle.cpp) a rigid
+// body: positive mass, a positive definite inertia obeying the triangle inequality. So is the
+// upper body's own inertia.
+template <class Model>
+void check_rider_split(const double* p, const ParameterOrigins& origin) {
+  auto at = [&](const char* n) { return p[ModelInfo<Model>::p(n)]; };
+  auto from = [&](const char* n) { return origin[ModelInfo<Model>::p(n)]; };
+  const double mB = at("mB"), mU = at("mU");
+  if (!(mU > 0 && mU < mB))
+    throw std::invalid_argument(fmt::format(
+        "parameter mU = {} kg (from {}) must lie in (0, mB) = (0, {} kg): the rider's upper body is a part of the rear "
+        "frame with rider (mB, from {})",
+        mU, from("mU"), mB, from("mB")));
+  require_in<Model>(p, origin, "k_lean", {0.0, 1e7, "N*m/rad"});
+  require_in<Model>(p, origin, "c_lean", {0.0, 1e5, "N*m*s/rad"});
+  for (const char* n : {"xU", "zU", "xL", "zL"}) require_in<Model>(p, origin, n, {-10.0, 10.0, "m"});
+  // Principal moments of [[xx, 0, xz], [0, yy, 0], [xz, 0, zz]]: yy and mean +- half.
+  auto check_body = [&](const std::string& body, const std::string& fields, double xx, double yy, double zz,
+                        double xz) {
+    const double mean = 0.5 * (xx + zz), half = std::sqrt(0.25 * (xx - zz) * (xx - zz) + xz * xz);
+    const double a = mean - half, b = yy, c = mean + half;
+    const double tol = 1e-12 * (std::fabs(a) + std::fabs(b) + std::fabs(c));
+    const std::string what =
+        fmt::format("the {} ({}) has inertia xx = {:.6g}, yy = {:.6g}, zz = {:.6g}, xz = {:.6g} kg m^2 (benchmark "
+                    "axes), principal moments {:.6g}, {:.6g}, {:.6g} kg m^2",
+                    body, fields, xx, yy, zz, xz, a, b, c);
+    if (!(a > 0 && b > 0 && std::isfinite(c)))
+      throw std::invalid_argument(what + ": not positive definite; expected upper-body parameters that leave a rigid "
+                                         "body (positive principal moments)");
+    const double largest = std::max(b, c);
+    const double others = a + b + c - largest;
+    if (largest > others + tol)
+      throw std::invalid_argument(what + fmt::format(": it violates the triangle inequality (the largest, {:.6g}, "
+                                                     "exceeds the sum of the other two, {:.6g}); expected upper-body "
+                                                     "parameters that leave a rigid body",
+                                                     largest, others));
+  };
+  check_body("rider's upper body", fmt::format("IUxx, IUyy, IUzz, IUxz from {}", from("IUxx")), at("IUxx"), at("IUyy"),
+             at("IUzz"), at("IUxz"));
+  // The remaining rear frame, as the model computes it: with d the offset of a centre of mass
+  // from the whole rear frame's, a mass m holds m (dz^2, dx^2 + dz^2, dx^2) of (xx, yy, zz)
+  // and -m dx dz of the xz product.
+  const double mr = mB - mU;
+  const double xB = at("xB"), zB = at("zB"), xU = at("xU"), zU = at("zU");
+  const double xr = (mB * xB - mU * xU) / mr, zr = (mB * zB - mU * zU) / mr;
+  const double dUx = xU - xB, dUz = zU - zB, drx = xr - xB, drz = zr - zB;
+  const double xx = at("IBxx") - at("IUxx") - mU * dUz * dUz - mr * drz * drz;
+  const double yy = at("IByy") - at("IUyy") - mU * (dUx * dUx + dUz * dUz) - mr * (drx * drx + drz * drz);
+  const double zz = at("IBzz") - at("IUzz") - mU * dUx * dUx - mr * drx * drx;
+  const double xz = at("IBxz") - at("IUxz") + mU * dUx * dUz + mr * drx * drz;
+  check_body(fmt::format("rear frame without the rider's upper body ({:.6g} kg at x = {:.6g}, z = {:.6g} m: the rear "
+                         "frame with rider mB, xB, zB, IB.. from {} less mU, xU, zU, IU.. from {})",
+                         mr, xr, zr, from("mB"), from("mU")),
+             "mB - mU", xx, yy, zz, xz);
+}
 
 struct BicycleSource {
   std::string bicycle_file, tyre_file, machine_file;
@@ -87,7 +153,7 @@ struct BicycleSource {
         throw std::invalid_argument(fmt::format("parameters Ca{} and Can{} (from {}) are both zero: the tyre would have no "
                                                 "cornering stiffness; expected a positive Ca{} or Can{}",
                                                 S, S, origin[ica], S, S));
-      if constexpr (std::is_same_v<Model, models::Motorcycle>) {
+      if constexpr (kIsMotorcycle<Model>) {
         // The torus: a crown radius below the wheel radius (its tube centre circle, R - rho,
         // must be a circle); a pneumatic trail of at most half the radius (a contact patch
         // longer than the wheel is no tyre).
@@ -100,13 +166,14 @@ struct BicycleSource {
         require_in<Model>(p.data(), origin, "tp" + S, {0.0, 0.5 * p[ir], "m"});
       }
     }
-    if constexpr (std::is_same_v<Model, models::Motorcycle>) {
+    if constexpr (kIsMotorcycle<Model>) {
       require_in<Model>(p.data(), origin, "c_steer", {0.0, 1e4, "N*m*s/rad"});
       require_in<Model>(p.data(), origin, "rho_air", {1e-3, 10.0, "kg/m^3"});
       require_in<Model>(p.data(), origin, "CdA", {0.0, 10.0, "m^2"});
       require_in<Model>(p.data(), origin, "ClA", {-10.0, 10.0, "m^2"});
       for (const char* n : {"xA", "zA"}) require_in<Model>(p.data(), origin, n, {-10.0, 10.0, "m"});
     }
+    if constexpr (std::is_same_v<Model, models::MotorcycleRider>) check_rider_split<Model>(p.data(), origin);
     return p;
   }
   void add_options(CLI::App* c) {

@@ -12,6 +12,8 @@
 #include "bicycle_relax_stepper.h"
 #include "motorcycle.hpp"
 #include "motorcycle_stepper.h"
+#include "motorcycle_rider.hpp"
+#include "motorcycle_rider_stepper.h"
 #include "wheel_relax.hpp"
 #include "wheel_relax_stepper.h"
 #include "wheel_torus_mf.hpp"
@@ -60,6 +62,7 @@ BIKEDYN_C_STEPPER(models::WheelVcx, wheel_vcx)
 BIKEDYN_C_STEPPER(models::WheelVcxBaked, wheel_vcx_baked)
 BIKEDYN_C_STEPPER(models::WheelTorusMf, wheel_torus_mf)
 BIKEDYN_C_STEPPER(models::Motorcycle, motorcycle)
+BIKEDYN_C_STEPPER(models::MotorcycleRider, motorcycle_rider)
 #undef BIKEDYN_C_STEPPER
 
 using Bike = models::BicycleRelax;
@@ -109,6 +112,30 @@ struct Case<motorcycle_c> {
   }
 };
 
+// The motorcycle with a leaning rider on the same machine and pulse, the rider leaning with a
+// 20 N m torque pulse from 0.2 to 0.4 s.
+template <>
+struct Case<motorcycle_rider_c> {
+  using Moto = models::MotorcycleRider;
+  static constexpr double kH = 1e-3;
+  static constexpr int kSteps = 2000;
+  OdeSystem<Moto>::Params p = test::motorcycle_rider_test_params();
+  OdeSystem<Moto>::State x0;
+  BicycleScenario sc = bicycle_presets()[1];
+  Case() {
+    OdeSystem<Moto> plain(test::motorcycle_rider_as_bicycle_params());
+    x0 = upright_steady_state(plain, sc.speed).x;
+  }
+  void inputs(double t, double* in) const {
+    for (int i = 0; i < Moto::kNinputs; ++i) in[i] = 0.0;
+    in[Moto::In::F_saddle] = sc.pulses[0].at(t + 0.5 * kH);
+    in[Moto::In::T_drive] = 20.0;
+    in[Moto::In::T_front] = -10.0;
+    const double tm = t + 0.5 * kH;
+    in[Moto::In::T_lean] = tm >= 0.2 && tm < 0.4 ? 20.0 : 0.0;
+  }
+};
+
 // A single wheel rolling at 0.62 m/s leaned 15 degrees (the wheel paper's Figure 4).
 template <class C>
 struct Case {
@@ -124,7 +151,7 @@ template <class C>
 class CStepper : public ::testing::Test {};
 using Steppers =
     ::testing::Types<bicycle_relax_c, wheel_relax_c, wheel_vax_c, wheel_vcx_c, wheel_vcx_baked_c, wheel_torus_mf_c,
-                     motorcycle_c>;
+                     motorcycle_c, motorcycle_rider_c>;
 TYPED_TEST_SUITE(CStepper, Steppers);
 
 TYPED_TEST(CStepper, StepsAsTheCppRealTimeStepperToRoundOff) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace bikedyn::test {
@@ -62,6 +63,12 @@ typename OdeSystem<Model>::State random_state(Rng& rng, OdeSystem<Model>& sim) {
   x[BikeInfo::state("omegaF")] = v / p[BikeInfo::p("rF")] * (1 + 0.05 * U(rng));
   for (const char* s : {"kappaR", "kappaF"}) x[BikeInfo::state(s)] = 0.02 * U(rng);
   for (const char* s : {"alphaR", "alphaF"}) x[BikeInfo::state(s)] = 0.05 * U(rng);
+  // A leaning rider (motorcycle_rider): lean up to 0.3 rad either way, and a lean rate.
+  for (int i = 0; i < Model::kNq; ++i)
+    if (std::string(Model::q_names()[i]) == "phiL") {
+      x[i] = 0.3 * U(rng);
+      x[BikeInfo::state("phiL_rate")] = U(rng);
+    }
   const double defl = 0.005 * (1.25 + 0.75 * U(rng));
   Eigen::Matrix<double, Model::kNoutputs, 1> y;
   auto heights = [&](double z, double pt) {

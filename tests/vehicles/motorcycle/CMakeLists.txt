@@ -20,3 +20,7 @@ bikedyn_test(test_head_cues SOURCES test_head_cues.cpp
 bikedyn_test(test_head_cues_allocations SOURCES test_head_cues_allocations.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS bikedyn_runtime bikedyn_model_motorcycle)
+# The motorcycle with a leaning rider (make_motorcycle_rider): the split of the rear frame
+# exact at zero lean, the stiff-rider limit, the lean torque's work, energy while coasting.
+bikedyn_test(test_motorcycle_rider SOURCES test_motorcycle_rider.cpp
+  LIBS bikedyn_runtime bikedyn_model_motorcycle bikedyn_model_motorcycle_rider)

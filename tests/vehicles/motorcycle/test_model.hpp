@@ -23,4 +23,20 @@ struct MotorcycleMachine {
 template <>
 struct TestModel<models::Motorcycle> : TwoWheelerTestModel<models::Motorcycle, MotorcycleMachine> {};
 
+// The motorcycle with a leaning rider: the same machine, random rider lean and lean rate
+// (bicycle_states.hpp). Fewer points than the motorcycle's: its code is the motorcycle's but for
+// the fifth body, whose terms every point exercises.
+struct MotorcycleRiderMachine {
+  static constexpr const char* kGeneratorModel = "motorcycle_rider";
+  static constexpr const char* kVehicle = "motorcycle";
+  static constexpr int kFiniteDifferencePoints = 100;
+  static constexpr int kSystemJacobianPoints = 25;
+  static constexpr int kGinacPointsSmall = 2, kGinacPointsLarge = 1;
+  static MotoRiderSys::Params params() { return motorcycle_rider_test_params(); }
+  static MotoRiderSys::Params start_params() { return motorcycle_rider_as_bicycle_params(); }
+};
+
+template <>
+struct TestModel<models::MotorcycleRider> : TwoWheelerTestModel<models::MotorcycleRider, MotorcycleRiderMachine> {};
+
 }  // namespace bikedyn::test

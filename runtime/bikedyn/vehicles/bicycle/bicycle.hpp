@@ -82,6 +82,12 @@ void stiffen_model_parameters(typename OdeSystem<Model>::Params& p, double s) {
   for (int i : {P::kzR, P::kzF, P::CaR, P::CaF, P::CanR, P::CanF, P::CkR, P::CkF, P::CknR, P::CknF}) p[i] *= s;
   for (int i : {P::czR, P::czF}) p[i] *= std::sqrt(s);
   for (int i : {P::saR, P::saF, P::skR, P::skF}) p[i] /= s;
+  // A leaning rider (motorcycle_rider) is stiffened with the tyres, keeping its damping ratio:
+  // the no-slip limit of the seed of the mode labels is the rigid rider's bicycle.
+  if (ModelInfo<Model>::has_p("k_lean")) {
+    p[ModelInfo<Model>::p("k_lean")] *= s;
+    p[ModelInfo<Model>::p("c_lean")] *= std::sqrt(s);
+  }
 }
 
 struct SteadyState {

@@ -18,6 +18,7 @@
 
 #include "bicycle_relax.hpp"
 #include "motorcycle.hpp"
+#include "motorcycle_rider.hpp"
 
 #include <chrono>
 #include <memory>
@@ -29,6 +30,7 @@ namespace {
 
 using Bike = models::BicycleRelax;
 using Moto = models::Motorcycle;
+using MotoRider = models::MotorcycleRider;
 using BikeSystem = OdeSystem<Bike>;
 using BikeSim = Simulator<Bike>;
 
@@ -245,20 +247,21 @@ int run_motorcycle_eig(const EigOptions& o);
 
 int run_eig(const EigOptions& given) {
   EigOptions o = given;
-  if (o.model == "motorcycle") {
+  const bool moto = o.model == "motorcycle" || o.model == "motorcycle_rider";
+  if (moto) {
     if (o.all_modes)
       throw std::invalid_argument("--all-modes applies to --model tyre and both (the bicycle's plot): the motorcycle's "
-                                  "eig_motorcycle_all_modes.csv holds every root at every speed");
+                                  "eig_" + o.model + "_all_modes.csv holds every root at every speed");
     if (!o.v_min_given) o.v_min = 5.0;
     if (!o.v_max_given) o.v_max = 70.0;
-    if (!o.name_given) o.name = "eig_motorcycle";
+    if (!o.name_given) o.name = "eig_" + o.model;
   }
   check_speed_sweep(o.v_min, o.v_max, o.dv, 100001);
   // Options of the tyred model only: refused, never ignored, where the no-slip model runs.
-  if (o.model != "motorcycle" && !o.src.machine_file.empty())
+  if (!moto && !o.src.machine_file.empty())
     throw std::invalid_argument("--machine applies to --model motorcycle only: the bicycle's parameters come from "
                                 "--bicycle, --tyres and --param");
-  if (o.model != "tyre" && o.model != "motorcycle") {
+  if (o.model != "tyre" && !moto) {
     if (!o.src.params.empty())
       throw std::invalid_argument("--param applies to the tyred model only (--model tyre): the no-slip model of --model " +
                                   o.model + " reads its bicycle from --bicycle; put the change in a BicycleParameters file");
@@ -270,6 +273,7 @@ int run_eig(const EigOptions& given) {
   if (o.model == "no-slip")
     return run_no_slip_eig(
         {o.src.bicycle_file, o.src.strict_inertia, o.v_min, o.v_max, std::min(o.dv, 0.01), o.out, o.name, o.plot});
+  if (o.model == "motorcycle_rider") return run_motorcycle_eig<MotoRider>(o);
   return o.model == "motorcycle" ? run_motorcycle_eig<Moto>(o) : run_tyred_eig<Bike>(o);
 }
 
@@ -307,8 +311,10 @@ int run_tyred_eig(const EigOptions& o) {
 template <class Model>
 int run_motorcycle_eig(const EigOptions& o) {
   OdeSystem<Model> sys(o.src.template parameters<Model>());
+  constexpr bool rider = std::is_same_v<Model, MotoRider>;
   const std::string machine = o.src.bicycle_name() + (o.src.machine_file.empty() ? "" : ", " + o.src.machine_file);
-  std::cout << fmt::format("Eigenvalues of the motorcycle ({}, tyres: {}{}), {} to {} m/s\n", machine,
+  std::cout << fmt::format("Eigenvalues of the motorcycle{} ({}, tyres: {}{}), {} to {} m/s\n",
+                           rider ? " with a leaning rider" : "", machine,
                            o.src.tyres().source, o.src.stiffness != 1.0 ? fmt::format(", stiffness x{}", o.src.stiffness) : "",
                            o.v_min, o.v_max);
   const std::vector<double> speeds = speed_grid(o.v_min, o.v_max, o.dv, true);
@@ -332,6 +338,20 @@ int run_motorcycle_eig(const EigOptions& o) {
                            1e3 * t_all / static_cast<double>(speeds.size()), sw.stats.refinements, sw.stats.unresolved);
   std::cout << fmt::format("  largest steady-state residual {:.2e}; lateral/in-plane coupling {:.1e}\n", max_res,
                            max_coupling);
+  if constexpr (rider) {
+    // The rider's lean mode, labelled at the seed (stiffened with the tyres) and continued.
+    int lean = -1;
+    for (std::size_t k = 0; k < sw.seed.modes.labels.size(); ++k)
+      if (sw.seed.modes.labels[k] == "rider lean" && (lean < 0 || sw.spectra.front().values[static_cast<int>(k)].imag() > 0))
+        lean = static_cast<int>(k);
+    if (lean < 0) throw std::logic_error("motorcycle_rider: no mode is labelled the rider lean");
+    std::cout << "  rider lean mode (by continuation from the seed):";
+    for (std::size_t i : {std::size_t{0}, sw.spectra.size() / 2, sw.spectra.size() - 1}) {
+      const auto z = sw.spectra[i].values[lean];
+      std::cout << fmt::format("  {:g} m/s {:.3f}{:+.3f}i", sw.speeds[i], z.real(), std::fabs(z.imag()));
+    }
+    std::cout << " 1/s\n";
+  }
   std::cout << "  crossings of the real part through zero (Brent's method on the tracked mode):\n";
   for (const auto& m : stability_modes()) {
     bool any = false;
@@ -377,7 +397,7 @@ int run_motorcycle_eig(const EigOptions& o) {
     }
     for (const auto& c : sw.crossings)
       pl.marks.push_back({fmt::format("{} {} {:.2f}", c.mode, c.direction > 0 ? "unstable" : "stable", c.v), c.v});
-    const std::string what = fmt::format("Motorcycle ({})", machine);
+    const std::string what = fmt::format("Motorcycle{} ({})", rider ? " with a leaning rider" : "", machine);
     std::string why;
     pl.title = what + ": real parts of weave, wobble, capsize";
     report_plot(plot_real_parts(pl, base + ".png", &why), base + ".png", why);
@@ -656,8 +676,9 @@ void add_bicycle_commands(CommandContext& ctx) {
                   "form); both: the two in one plot; motorcycle: the motorcycle model (toroidal tyres with trail, "
                   "steering damper, air), its own parameters from --machine: weave, wobble and capsize followed "
                   "in speed, every stability crossing, PNGs of real part and frequency against speed and the root "
-                  "locus")
-        ->check(CLI::IsMember({"tyre", "no-slip", "both", "motorcycle"}))
+                  "locus; motorcycle_rider: the same with the rider's upper body leaning on a spring and damper "
+                  "(its rider lean mode too)")
+        ->check(CLI::IsMember({"tyre", "no-slip", "both", "motorcycle", "motorcycle_rider"}))
         ->capture_default_str();
     c->add_flag("!--no-plot", o->plot, "skip the PNG");
     ctx.add(c, [o, c]() {

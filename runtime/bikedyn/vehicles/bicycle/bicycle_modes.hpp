@@ -71,7 +71,9 @@ struct BicycleEigen {
 };
 
 inline const std::vector<std::string>& lateral_states() {
-  static const std::vector<std::string> s{"rot_x", "delta", "vy", "wx", "wz", "delta_rate", "alphaR", "alphaF"};
+  // The rider's lean (motorcycle_rider) is lateral too; a model without it lacks the names.
+  static const std::vector<std::string> s{"rot_x",  "delta",  "vy",   "wx",       "wz",
+                                          "delta_rate", "alphaR", "alphaF", "phiL", "phiL_rate"};
   return s;
 }
 inline const std::vector<std::string>& in_plane_states() {
@@ -86,6 +88,7 @@ struct BicycleModeSeed {
   ModeSpectrum spectrum;   // at the seed speed on the actual tyres; root i is mode i
   std::vector<std::string> labels, blocks;
   std::vector<int> group;  // modes with one label form one group
+  std::vector<std::string> names;  // the spectrum's coordinates (BicycleSpectra::names)
   ModeTrackingStats stats; // of the seed: stiffened spectra and the continuation in stiffness
 };
 
@@ -116,7 +119,7 @@ inline double amplitude(const std::string& n, std::complex<double> c, std::compl
   if (n == "z" || n == "y") return a;
   if (n == "rot_x" || n == "rot_y" || n == "delta" || n == "rot_z") return a * w;
   if (n == "vx" || n == "vy" || n == "vz") return a / l;
-  if (n == "wx" || n == "wy" || n == "wz" || n == "delta_rate") return a * w / l;
+  if (n == "wx" || n == "wy" || n == "wz" || n == "delta_rate" || n == "phiL_rate") return a * w / l;
   if (n == "omegaR") return a * rR / l;
   if (n == "omegaF") return a * rF / l;
   return a * w;  // relaxed slips (angles)
@@ -237,11 +240,46 @@ inline void name_other_modes(BicycleModeSeed& seed, const std::vector<std::strin
         return j;
     return -1;
   };
+  // Lateral, with a leaning rider (motorcycle_rider): the mode with the largest share of the
+  // rider's lean (an oscillatory pair, or the two real roots of an overdamped one) is the
+  // rider lean. It exists only by the rider's spring: stiffened with the tyres at the seed, it
+  // is one of the fast modes there, and is named, as the tyres' are, on the actual machine.
+  std::vector<int> rider;
+  if (std::find(names.begin(), names.end(), "phiL") != names.end()) {
+    auto lean = [](const std::string& nm) { return nm == "phiL" || nm == "phiL_rate"; };
+    int best = -1;
+    double best_share = -1;
+    for (int k = 4; k < n; ++k) {
+      if (s.block[k] != 0 || s.values[k].imag() < 0) continue;
+      const double sh = share(k, lean);
+      if (sh > best_share) {
+        best_share = sh;
+        best = k;
+      }
+    }
+    if (best >= 0 && s.values[best].imag() > 0) {
+      rider = {best, partner(best)};
+    } else if (best >= 0) {
+      int second = -1;
+      double second_share = -1;
+      for (int k = 4; k < n; ++k) {
+        if (k == best || s.block[k] != 0 || s.values[k].imag() != 0) continue;
+        const double sh = share(k, lean);
+        if (sh > second_share) {
+          second_share = sh;
+          second = k;
+        }
+      }
+      rider = {best};
+      if (second >= 0) rider.push_back(second);
+    }
+  }
+  auto is_rider = [&](int k) { return std::find(rider.begin(), rider.end(), k) != rider.end(); };
   // Lateral: the steer-dominated oscillation is the wobble.
   int wobble = -1;
   double wobble_share = -1;
   for (int k = 4; k < n; ++k) {
-    if (s.block[k] != 0 || s.values[k].imag() <= 0) continue;
+    if (s.block[k] != 0 || s.values[k].imag() <= 0 || is_rider(k)) continue;
     const double sh = share(k, [](const std::string& nm) { return nm == "delta" || nm == "delta_rate"; });
     if (sh > wobble_share) {
       wobble_share = sh;
@@ -251,7 +289,10 @@ inline void name_other_modes(BicycleModeSeed& seed, const std::vector<std::strin
   for (int k = 4; k < n; ++k) {
     if (s.block[k] != 0) continue;
     const bool is_wobble = wobble >= 0 && (k == wobble || k == partner(wobble));
-    seed.labels[k] = s.values[k].imag() == 0 ? "lateral relaxation" : is_wobble ? "wobble" : "tyre lateral";
+    seed.labels[k] = is_rider(k)                ? "rider lean"
+                     : s.values[k].imag() == 0 ? "lateral relaxation"
+                     : is_wobble               ? "wobble"
+                                               : "tyre lateral";
   }
   // In-plane: the dominant motion (a pair by its member with positive imaginary part).
   double scale = 0;
@@ -363,6 +404,7 @@ BicycleModeSeed bicycle_mode_seed(const OdeSystem<Model>& sys) {
   const auto& p = base;
   detail::name_other_modes(seed, spectra.names(), p[Model::P::w], p[Model::P::rR], p[Model::P::rF]);
   seed.group = detail::groups_of(seed.labels);
+  seed.names = spectra.names();
   return seed;
 }
 

@@ -129,7 +129,7 @@ inline MotorcycleModeSeed motorcycle_seed_of(BicycleModeSeed seed, const std::ve
   int best = -1;
   double best_share = -1, next_share = 0;
   for (int k = 4; k < n; ++k) {
-    if (s.block[k] != 0 || s.values[k].imag() <= 0) continue;
+    if (s.block[k] != 0 || s.values[k].imag() <= 0 || seed.labels[k] == "rider lean") continue;
     if (seed.labels[k] == "wobble") out.bicycle_wobble_frequency = s.values[k].imag();
     const double sh = motion_share(s, k, names, w, rR, rF, steer_or_front_slip);
     if (sh > best_share) {
@@ -183,8 +183,7 @@ MotorcycleModeSeed motorcycle_mode_seed(const OdeSystem<Model>& sys) {
   BicycleModeSeed seed = bicycle_mode_seed(sys);
   // The spectrum's coordinates: the lateral block's states, then the in-plane block's
   // (detail::BicycleSpectra checks that they are all of the linearisation's).
-  std::vector<std::string> names = lateral_states();
-  names.insert(names.end(), in_plane_states().begin(), in_plane_states().end());
+  const std::vector<std::string> names = seed.names;
   if (static_cast<int>(names.size()) != seed.spectrum.size())
     throw std::logic_error("motorcycle modes: the spectrum of " + std::string(Model::kName) + " has " +
                            std::to_string(seed.spectrum.size()) + " roots, the bicycle's blocks name " +

@@ -81,10 +81,11 @@ void check_rider_split(const double* p, const ParameterOrigins& origin) {
   const double yy = at("IByy") - at("IUyy") - mU * (dUx * dUx + dUz * dUz) - mr * (drx * drx + drz * drz);
   const double zz = at("IBzz") - at("IUzz") - mU * dUx * dUx - mr * drx * drx;
   const double xz = at("IBxz") - at("IUxz") + mU * dUx * dUz + mr * drx * drz;
-  check_body(fmt::format("rear frame without the rider's upper body ({:.6g} kg at x = {:.6g}, z = {:.6g} m: the rear "
-                         "frame with rider mB, xB, zB, IB.. from {} less mU, xU, zU, IU.. from {})",
+  check_body("rear frame without the rider's upper body",
+             fmt::format("mB - mU = {:.6g} kg at x = {:.6g}, z = {:.6g} m: the rear frame with rider mB, xB, zB, IB.. "
+                         "from {} less the upper body mU, xU, zU, IU.. from {}",
                          mr, xr, zr, from("mB"), from("mU")),
-             "mB - mU", xx, yy, zz, xz);
+             xx, yy, zz, xz);
 }
 
 struct BicycleSource {
@@ -117,10 +118,14 @@ struct BicycleSource {
                                     (stiffness != 1.0 ? fmt::format(" scaled by --stiffness {}", stiffness) : "");
     for (int i = 0; i < Model::kNp; ++i) {
       if (origin[i] != "default") continue;
-      bool bicycle_field = false;
-      for (const char* n : BicycleParameters::names()) bicycle_field |= std::string(n) == Model::p_names()[i];
+      const std::string name = Model::p_names()[i];
+      bool bicycle_field = false, tyre_field = false;
+      for (const char* n : BicycleParameters::names()) bicycle_field |= name == n;
+      for (const char* n : {"kz", "cz", "Ca", "Can", "Ck", "Ckn", "Cg", "sa", "sk"})
+        for (const char* s : {"R", "F"}) tyre_field |= name == std::string(n) + s;
       origin[i] = bicycle_field ? (bicycle_file.empty() ? std::string("the benchmark bicycle") : bicycle_file)
-                                : tyre_origin;
+                  : tyre_field  ? tyre_origin
+                                : std::string("the model's defaults");
     }
     // Overrides are checked as a bicycle file is, and the tyres for physical sense.
     BicycleParameters b;

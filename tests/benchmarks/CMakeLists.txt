@@ -45,6 +45,12 @@ bikedyn_warnings(bench_realtime_steppers)
 add_executable(bench_motorcycle_cues bench_motorcycle_cues.cpp)
 target_link_libraries(bench_motorcycle_cues PRIVATE bikedyn_runtime bikedyn_model_motorcycle)
 bikedyn_warnings(bench_motorcycle_cues)
+# The same C stepper with the rider's upper body leaning (motorcycle_rider) against the motorcycle,
+# interleaved: wall times, and instructions through callgrind_steps.sh.
+add_executable(bench_motorcycle_rider_steps bench_motorcycle_rider_steps.cpp)
+target_link_libraries(bench_motorcycle_rider_steps PRIVATE bikedyn_runtime bikedyn_model_motorcycle
+                      bikedyn_model_motorcycle_rider)
+bikedyn_warnings(bench_motorcycle_rider_steps)
 
 # A 1 ms Co-Simulation step through the FMUs' FMI 2.0 and 3.0 interfaces against the native C
 # stepper in one run, and the FMU archive sizes (issue 10).

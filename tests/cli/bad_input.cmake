@@ -166,6 +166,15 @@ bad_input(moto-sim-crown "parameter rhoF = 0.4 m \\(from .*machine_crown.txt:2\\
 bad_input(eig-motorcycle-all-modes "--all-modes applies to --model tyre and both" eig --model motorcycle --all-modes --no-plot)
 bad_input(eig-motorcycle-range "--v-max 4 m/s must exceed --v-min 5 m/s" eig --model motorcycle --v-max 4 --no-plot)
 bad_input(eig-motorcycle-wheel-lifts "no upright steady state at v = 37.55 m/s .*front 0.7 N: a wheel is leaving the road" eig --model motorcycle -p CdA=0.4 --no-plot)
+# The motorcycle with a leaning rider: the upper body must be a part of the rear frame with rider, and
+# both it and what remains of the rear frame rigid bodies; no negative lean stiffness or damping.
+bad_input(rider-mU-zero "parameter mU = 0 kg \\(from --param mU=0\\) must lie in \\(0, mB\\) = \\(0, 85 kg\\)" eig --model motorcycle_rider -p mU=0 --no-plot)
+bad_input(rider-mU-whole "parameter mU = 85 kg \\(from --param mU=85\\) must lie in \\(0, mB\\)" eig --model motorcycle_rider -p mU=85 --no-plot)
+bad_input(rider-rest-not-definite "rear frame without the rider's upper body \\(mB - mU = 5 kg.*not positive definite" eig --model motorcycle_rider -p mU=80 --no-plot)
+bad_input(rider-rest-triangle "rear frame without the rider's upper body .*principal moments 0.358634, 4.99111, 4.23248 kg m\\^2: it violates the triangle inequality" eig --model motorcycle_rider -p IUzz=1.8 --no-plot)
+bad_input(rider-upper-triangle "the rider's upper body \\(IUxx, IUyy, IUzz, IUxz from the model's defaults\\).*violates the triangle inequality" eig --model motorcycle_rider -p IUyy=3 --no-plot)
+bad_input(rider-k-lean "parameter 'k_lean' = -1 \\(from --param k_lean=-1\\) is out of range" eig --model motorcycle_rider -p k_lean=-1 --no-plot)
+bad_input(rider-c-lean "parameter 'c_lean' = -1 \\(from --param c_lean=-1\\) is out of range" eig --model motorcycle_rider -p c_lean=-1 --no-plot)
 bad_input(eig-param-no-slip "--param applies to the tyred model only" eig --model no-slip -p c=-0.05 --no-plot)
 bad_input(eig-param-both "--param applies to the tyred model only" eig --model both -p mB=90 --no-plot)
 bad_input(eig-tyres-no-slip "--tyres has no effect on --model no-slip" eig --model no-slip --tyres ${WORK}/tyres_soft.txt --no-plot)

@@ -57,7 +57,8 @@ MotoRiderSys::State rider_state_of(const MotoSys::State& xm) {
 }
 
 // Every eigenvalue of the linearisation about upright straight running at v.
-Eigen::VectorXcd upright_eigenvalues(auto& sys, double v) {
+template <class System>
+Eigen::VectorXcd upright_eigenvalues(System& sys, double v) {
   const SteadyState st = upright_steady_state(sys, v);
   const LinearModel lm = linearize_upright(sys, st);
   return Eigen::EigenSolver<Eigen::MatrixXd>(lm.A, false).eigenvalues();
@@ -161,7 +162,10 @@ TEST(MotorcycleRiderStiffLimit, EigenvaluesApproachTheMotorcyclesAsOneOverKLean)
   using P = MotoRider::P;
   MotoRiderSys::Params pr = test::motorcycle_rider_test_params();
   MotoSys moto(motorcycle_params_of(pr));
-  const std::vector<double> ks{1e4, 1e5, 1e6};
+  // From 1e6 N m/rad up: below it the rider's mode (|lambda| ~ sqrt(k_lean / 3 kg m^2)) is near
+  // the tyres' modes (50 to 100 1/s) and the error has not reached its asymptote (measured: 0.184
+  // at 1e4, 0.0336 at 1e5, 0.00386 at 1e6 N m/rad: slopes -0.74, -0.94).
+  const std::vector<double> ks{1e6, 1e7, 1e8, 1e9};
   std::vector<double> err(ks.size(), 0.0);
   for (double v : {5.0, 15.0, 30.0}) {
     const Eigen::VectorXcd em = upright_eigenvalues(moto, v);
@@ -173,14 +177,15 @@ TEST(MotorcycleRiderStiffLimit, EigenvaluesApproachTheMotorcyclesAsOneOverKLean)
       err[i] = std::max(err[i], spectrum_distance(em, er));
     }
   }
-  const double slope1 = std::log10(err[1] / err[0]), slope2 = std::log10(err[2] / err[1]);
-  std::printf("stiff rider: largest relative eigenvalue distance from the motorcycle at 5, 15, 30 m/s: k_lean 1e4 "
-              "%.3e, 1e5 %.3e, 1e6 %.3e N m/rad; slopes %.3f, %.3f per decade\n",
-              err[0], err[1], err[2], slope1, slope2);
+  std::printf("stiff rider: largest relative eigenvalue distance from the motorcycle at 5, 15, 30 m/s:\n");
+  for (std::size_t i = 0; i < ks.size(); ++i) {
+    std::printf("  k_lean %.0e N m/rad: %.3e", ks[i], err[i]);
+    if (i > 0) std::printf(", slope %.3f per decade", std::log10(err[i] / err[i - 1]));
+    std::printf("\n");
+  }
   // O(1/k): a decade of stiffness, a decade of error.
-  EXPECT_NEAR(slope1, -1.0, 0.1);
-  EXPECT_NEAR(slope2, -1.0, 0.1);
-  EXPECT_LT(err[2], 1e-3);
+  for (std::size_t i = 1; i < ks.size(); ++i) EXPECT_NEAR(std::log10(err[i] / err[i - 1]), -1.0, 0.05) << ks[i];
+  EXPECT_LT(err.back(), 1e-5);
 }
 
 TEST(MotorcycleRiderEnergy, LeanTorqueDoesTheWorkTLeanTimesLeanRate) {
@@ -210,7 +215,9 @@ TEST(MotorcycleRiderEnergy, LeanTorqueDoesTheWorkTLeanTimesLeanRate) {
     a.outputs(0.0, minus.data(), y.data());
     const double measured = (e_plus - y[ie]) / 2.0;
     const double expected = T * x[MotoRider::X::phiL_rate];
-    if (k == 0) EXPECT_NEAR(measured, 0.0, 1e-9) << "T_lean does net work at zero lean rate";
+    if (k == 0) {
+      EXPECT_NEAR(measured, 0.0, 1e-9) << "T_lean does net work at zero lean rate";
+    }
     worst = std::max(worst, std::fabs(measured - expected) / (1.0 + std::fabs(expected)));
   }
   std::printf("T_lean power against T_lean phiL', 50 random states: largest error %.2e (relative)\n", worst);

@@ -312,9 +312,17 @@ TYPED_TEST(CStepper, EveryStatusCodeOfTheContractLeavesTheStateAlone) {
       if (unit == "kg" || unit == "kg*m^2") z->p[i] = 0.0;
     }
     const Snapshot<S> zb(*z);
-    EXPECT_EQ(C::step(z.get(), 1e-3, nullptr), -1);
-    EXPECT_TRUE(zb.same(*z));
-    EXPECT_EQ(C::rates(z.get(), 0.0, c.x0.data(), nullptr, x.data()), -1);
+    if constexpr (std::is_same_v<C, motorcycle_rider_c>) {
+      // Without mass the rear frame less the rider's upper body has its centre of mass at
+      // (mB xB - mU xU) / (mB - mU) = 0/0: a non-finite term, the kernels' status (> 0).
+      EXPECT_GT(C::step(z.get(), 1e-3, nullptr), 0);
+      EXPECT_TRUE(zb.same(*z));
+      EXPECT_GT(C::rates(z.get(), 0.0, c.x0.data(), nullptr, x.data()), 0);
+    } else {
+      EXPECT_EQ(C::step(z.get(), 1e-3, nullptr), -1);
+      EXPECT_TRUE(zb.same(*z));
+      EXPECT_EQ(C::rates(z.get(), 0.0, c.x0.data(), nullptr, x.data()), -1);
+    }
   }
   // rates and outputs: NULL and non-finite arguments.
   double y[M::kNoutputs];

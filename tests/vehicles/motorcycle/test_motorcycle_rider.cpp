@@ -10,10 +10,14 @@
 //     about it, so this checks total mass, centre of mass and inertia of B + U.
 //   - Stiff-rider limit: with k_lean large the eigenvalues approach the motorcycle's with the same
 //     parameters, the error falling as 1/k_lean.
+//   - Labels: the motorcycle's straight-running labels (weave, wobble, capsize, castering and the
+//     rest) name on a stiff rider the modes they name on the motorcycle, and the rider's own mode
+//     is labelled "rider lean" at every speed and is mostly lean.
 //   - Energy: coasting with T_lean = 0 the total energy (lean spring included) never increases;
 //     at random states, T_lean changes d(energy)/dt by exactly T_lean phiL' (zero at phiL' = 0:
 //     an action-reaction pair between U and B does no net work without relative motion).
 #include "bikedyn/integrate/simulator.hpp"
+#include "bikedyn/vehicles/motorcycle/motorcycle_modes.hpp"
 #include "bikedyn/vehicles/bicycle/bicycle.hpp"
 #include "vehicles/bicycle/bicycle_states.hpp"
 #include "vehicles/motorcycle/motorcycle_machine.hpp"
@@ -252,4 +256,73 @@ TEST(MotorcycleRiderEnergy, NeverIncreasesWhileCoastingWithTheRiderSwaying) {
   EXPECT_GT(peak_spring, 1.0);  // the spring's energy matters in the balance
   EXPECT_LT(worst_rise, 1e-6);
   EXPECT_LT(r.output(r.samples() - 1, ie), r.output(0, ie) - 1e-3);
+}
+
+TEST(MotorcycleRiderModes, LabelsAreTheMotorcyclesOnAStiffRiderAndTheRiderLeanIsFollowed) {
+  using P = MotoRider::P;
+  MotoRiderSys::Params pr = test::motorcycle_rider_as_bicycle_params();
+  MotoSys moto(motorcycle_params_of(pr));
+  const std::vector<double> speeds{5.0, 10.0, 20.0, 30.0, 40.0};
+  const MotorcycleSweep sm = motorcycle_eigen_sweep(moto, speeds, false);
+  // A stiff rider: every label on the motorcycle's root, to the stiff-limit error.
+  pr[P::k_lean] = 1e7;
+  MotoRiderSys stiff(pr);
+  const MotorcycleSweep ss = motorcycle_eigen_sweep(stiff, speeds, false);
+  double worst = 0;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    for (const auto& m : sm.points[i].modes) {
+      // The motorcycle's root with this label nearest to the rider model's same-label roots.
+      double best = INFINITY;
+      for (const auto& r : ss.points[i].modes)
+        if (r.label == m.label) best = std::min(best, std::abs(r.value - m.value));
+      worst = std::max(worst, best / std::max(std::abs(m.value), 1.0));
+    }
+  }
+  std::printf("k_lean 1e7 N m/rad: every motorcycle root has a root of its label within %.2e (relative)\n", worst);
+  EXPECT_LT(worst, 1e-3);
+  // The default rider: its lean mode labelled at every speed, an oscillation mostly of lean.
+  MotoRiderSys rider(test::motorcycle_rider_as_bicycle_params());
+  const MotorcycleSweep sr = motorcycle_eigen_sweep(rider, speeds, false);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    int n = 0;
+    for (const auto& r : sr.points[i].modes)
+      if (r.label == "rider lean") {
+        ++n;
+        EXPECT_LT(r.value.real(), 0.0) << speeds[i];
+        EXPECT_GT(std::fabs(r.value.imag()), 15.0) << speeds[i];
+        EXPECT_LT(std::fabs(r.value.imag()), 40.0) << speeds[i];
+      }
+    EXPECT_EQ(n, 2) << "the rider lean pair at " << speeds[i] << " m/s";
+  }
+}
+
+TEST(MotorcycleRiderHeadCues, TheHeadRidesOnTheUpperBody) {
+  // At rest, upright, the rider leaning phiL relative to the rear frame: the head point (xP, zP at
+  // phiL = 0) swings about the hinge (xL, zL), and an accelerometer there, in the upper body's
+  // axes, reads the reaction to gravity, g (0, sin phiL, cos phiL).
+  using P = MotoRider::P;
+  using Cue = MotoRider::Cue;
+  const MotoRiderSys::Params p = test::motorcycle_rider_as_bicycle_params();
+  std::array<double, MotoRider::kNtermsStorage> terms{};
+  MotoRider::parameter_terms(p.data(), terms.data());
+  for (double phi : {-0.3, 0.0, 0.2}) {
+    MotoRiderSys::State x = MotoRiderSys::State::Zero();
+    x[MotoRider::X::qw] = 1.0;
+    x[MotoRider::X::z] = p[P::rR];
+    x[MotoRider::X::phiL] = phi;
+    const double in[MotoRider::kNinputs] = {}, a[MotoRider::kNu] = {};
+    double cues[15];
+    ASSERT_EQ(MotoRider::head_cues(0.0, x.data(), x.data() + MotoRider::kNq, x.data() + MotoRider::kNq + MotoRider::kNu,
+                                   in, p.data(), terms.data(), a, cues),
+              0);
+    const double g = p[P::g], arm = p[P::zL] - p[P::zP];  // head above the hinge [m]
+    EXPECT_NEAR(cues[Cue::fx], 0.0, 1e-12);
+    EXPECT_NEAR(cues[Cue::fy], g * std::sin(phi), 1e-12);
+    EXPECT_NEAR(cues[Cue::fz], g * std::cos(phi), 1e-12);
+    for (int i : {Cue::wx, Cue::wy, Cue::wz, Cue::alphax, Cue::alphay, Cue::alphaz, Cue::vx, Cue::vy, Cue::vz})
+      EXPECT_EQ(cues[i], 0.0) << i;
+    EXPECT_NEAR(cues[Cue::x], p[P::xP], 1e-12);
+    EXPECT_NEAR(cues[Cue::y], -arm * std::sin(phi), 1e-12);  // leaning right moves the head to -y
+    EXPECT_NEAR(cues[Cue::z], -p[P::zL] + arm * std::cos(phi), 1e-12);
+  }
 }

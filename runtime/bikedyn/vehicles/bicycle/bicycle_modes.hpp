@@ -243,7 +243,11 @@ inline void name_other_modes(BicycleModeSeed& seed, const std::vector<std::strin
   // Lateral, with a leaning rider (motorcycle_rider): the mode with the largest share of the
   // rider's lean (an oscillatory pair, or the two real roots of an overdamped one) is the
   // rider lean. It exists only by the rider's spring: stiffened with the tyres at the seed, it
-  // is one of the fast modes there, and is named, as the tyres' are, on the actual machine.
+  // is one of the fast modes there, and is named, as the tyres' are, by its eigenvector on the
+  // actual machine. (Naming it on a stiff rider and continuing in the rider's stiffness instead
+  // would not do: coming down from the stiff limit its root passes the two lateral tyre
+  // oscillations of the benchmark bicycle in avoided crossings, and the continued branch ends as
+  // the faster tyre oscillation, 66 rad/s at 5 m/s, not as the mode of mostly lean at 21 rad/s.)
   std::vector<int> rider;
   if (std::find(names.begin(), names.end(), "phiL") != names.end()) {
     auto lean = [](const std::string& nm) { return nm == "phiL" || nm == "phiL_rate"; };

@@ -15,7 +15,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 #include <string>
 #include <type_traits>
@@ -38,6 +40,15 @@ template <class Model>
 void check_rider_split(const double* p, const ParameterOrigins& origin) {
   auto at = [&](const char* n) { return p[ModelInfo<Model>::p(n)]; };
   auto from = [&](const char* n) { return origin[ModelInfo<Model>::p(n)]; };
+  // Where a group of parameters came from: each different origin once.
+  auto from_all = [&](std::initializer_list<const char*> names) {
+    std::vector<std::string> seen;
+    for (const char* n : names)
+      if (std::find(seen.begin(), seen.end(), from(n)) == seen.end()) seen.push_back(from(n));
+    std::string out;
+    for (std::size_t i = 0; i < seen.size(); ++i) out += (i ? ", " : "") + seen[i];
+    return out;
+  };
   const double mB = at("mB"), mU = at("mU");
   if (!(mU > 0 && mU < mB))
     throw std::invalid_argument(fmt::format(
@@ -68,7 +79,8 @@ void check_rider_split(const double* p, const ParameterOrigins& origin) {
                                                      "parameters that leave a rigid body",
                                                      largest, others));
   };
-  check_body("rider's upper body", fmt::format("IUxx, IUyy, IUzz, IUxz from {}", from("IUxx")), at("IUxx"), at("IUyy"),
+  check_body("rider's upper body", fmt::format("IUxx, IUyy, IUzz, IUxz from {}", from_all({"IUxx", "IUyy", "IUzz", "IUxz"})),
+             at("IUxx"), at("IUyy"),
              at("IUzz"), at("IUxz"));
   // The remaining rear frame, as the model computes it: with d the offset of a centre of mass
   // from the whole rear frame's, a mass m holds m (dz^2, dx^2 + dz^2, dx^2) of (xx, yy, zz)
@@ -84,7 +96,8 @@ void check_rider_split(const double* p, const ParameterOrigins& origin) {
   check_body("rear frame without the rider's upper body",
              fmt::format("mB - mU = {:.6g} kg at x = {:.6g}, z = {:.6g} m: the rear frame with rider mB, xB, zB, IB.. "
                          "from {} less the upper body mU, xU, zU, IU.. from {}",
-                         mr, xr, zr, from("mB"), from("mU")),
+                         mr, xr, zr, from_all({"mB", "xB", "zB", "IBxx", "IByy", "IBzz", "IBxz"}),
+                         from_all({"mU", "xU", "zU", "IUxx", "IUyy", "IUzz", "IUxz"})),
              xx, yy, zz, xz);
 }
 

@@ -172,7 +172,7 @@ bad_input(rider-mU-zero "parameter mU = 0 kg \\(from --param mU=0\\) must lie in
 bad_input(rider-mU-whole "parameter mU = 85 kg \\(from --param mU=85\\) must lie in \\(0, mB\\)" eig --model motorcycle_rider -p mU=85 --no-plot)
 bad_input(rider-rest-not-definite "rear frame without the rider's upper body \\(mB - mU = 5 kg.*not positive definite" eig --model motorcycle_rider -p mU=80 --no-plot)
 bad_input(rider-rest-triangle "rear frame without the rider's upper body .*principal moments 0.358634, 4.99111, 4.23248 kg m\\^2: it violates the triangle inequality" eig --model motorcycle_rider -p IUzz=1.8 --no-plot)
-bad_input(rider-upper-triangle "the rider's upper body \\(IUxx, IUyy, IUzz, IUxz from the model's defaults\\).*violates the triangle inequality" eig --model motorcycle_rider -p IUyy=3 --no-plot)
+bad_input(rider-upper-triangle "the rider's upper body \\(IUxx, IUyy, IUzz, IUxz from the model's defaults, --param IUyy=3\\).*violates the triangle inequality" eig --model motorcycle_rider -p IUyy=3 --no-plot)
 bad_input(rider-k-lean "parameter 'k_lean' = -1 \\(from --param k_lean=-1\\) is out of range" eig --model motorcycle_rider -p k_lean=-1 --no-plot)
 bad_input(rider-c-lean "parameter 'c_lean' = -1 \\(from --param c_lean=-1\\) is out of range" eig --model motorcycle_rider -p c_lean=-1 --no-plot)
 bad_input(eig-param-no-slip "--param applies to the tyred model only" eig --model no-slip -p c=-0.05 --no-plot)

@@ -31,7 +31,8 @@ struct MotorcycleRiderMachine {
   static constexpr const char* kVehicle = "motorcycle";
   static constexpr int kFiniteDifferencePoints = 100;
   static constexpr int kSystemJacobianPoints = 25;
-  static constexpr int kGinacPointsSmall = 2, kGinacPointsLarge = 1;
+  // GiNaC: one point each (the suite takes ~35 s with two for the small kernels).
+  static constexpr int kGinacPointsSmall = 1, kGinacPointsLarge = 1;
   static MotoRiderSys::Params params() { return motorcycle_rider_test_params(); }
   static MotoRiderSys::Params start_params() { return motorcycle_rider_as_bicycle_params(); }
 };

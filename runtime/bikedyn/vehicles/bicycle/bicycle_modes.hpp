@@ -71,9 +71,12 @@ struct BicycleEigen {
 };
 
 inline const std::vector<std::string>& lateral_states() {
-  // The rider's lean (motorcycle_rider) is lateral too; a model without it lacks the names.
-  static const std::vector<std::string> s{"rot_x",  "delta",  "vy",   "wx",       "wz",
-                                          "delta_rate", "alphaR", "alphaF", "phiL", "phiL_rate"};
+  static const std::vector<std::string> s{"rot_x", "delta", "vy", "wx", "wz", "delta_rate", "alphaR", "alphaF"};
+  return s;
+}
+// The rider's lean (motorcycle_rider), lateral too; the spectra take them where a model has them.
+inline const std::vector<std::string>& rider_lean_states() {
+  static const std::vector<std::string> s{"phiL", "phiL_rate"};
   return s;
 }
 inline const std::vector<std::string>& in_plane_states() {
@@ -156,11 +159,11 @@ class BicycleSpectra {
  private:
   // The linearisation's state names are fixed by the model: resolved once.
   void index_blocks(const LinearModel& lm) {
-    for (const auto* list : {&lateral_states(), &in_plane_states()})
+    for (const auto* list : {&lateral_states(), &rider_lean_states(), &in_plane_states()})
       for (const auto& n : *list)
         for (std::size_t i = 0; i < lm.states.size(); ++i)
           if (lm.states[i] == n) {
-            (list == &lateral_states() ? lateral_ : in_plane_).push_back(static_cast<int>(i));
+            (list != &in_plane_states() ? lateral_ : in_plane_).push_back(static_cast<int>(i));
             names_.push_back(n);
           }
     if (names_.size() != lm.states.size())

@@ -266,29 +266,41 @@ TEST(MotorcycleHeadCues, CStepperCuesEqualTheCxxStepperCues) {
   Pulse pulse;
   pulse.drive = st.drive_torque;
   const double h = 1e-3;
-  std::vector<double> peak(kNcue, 0.0), worst(kNcue, 0.0);
-  std::vector<std::vector<double>> a, b;
+  // The two steppers integrate apart (their linear solves round differently; test_c_stepper
+  // bounds how far their states drift), and the cues amplify a state difference through the
+  // stiff tyres: a 1e-16 m difference of a wheel's height moves the pitch acceleration by
+  // about kz / I times it. So the cue functions are compared at the same state, the C
+  // stepper's, after every step of the run: the C++ cues of the C stepper's state and the
+  // held inputs, against the C stepper's own. The cues of the two separate runs are
+  // reported beside them.
+  std::vector<double> peak(kNcue, 0.0), worst(kNcue, 0.0), apart(kNcue, 0.0);
   for (int k = 0; k < 2000; ++k) {
     double in[Moto::kNinputs] = {0, 0, 0, 0};
     in[Moto::In::T_steer] = pulse.steer(k * h);
     in[Moto::In::T_drive] = pulse.drive;
     ASSERT_EQ(cxx.step(h, in), 0) << cxx.last_error();
     ASSERT_EQ(motorcycle_stepper_step(&s, h, in), 0);
-    std::vector<double> cc(kNcue), cs(kNcue);
+    std::vector<double> cc(kNcue), cs(kNcue), c_at_s(kNcue);
     ASSERT_EQ(cxx.head_cues(cc.data()), 0) << cxx.last_error();
     ASSERT_EQ(motorcycle_stepper_head_cues(&s, in, cs.data()), 0);
+    // The C++ stepper's system holds this step's inputs.
+    ASSERT_EQ(bikedyn::head_cues(cxx.system(), s.t, s.x, c_at_s.data()), 0) << cxx.last_error();
     for (int i = 0; i < kNcue; ++i) {
       peak[i] = std::max(peak[i], std::fabs(cc[i]));
-      worst[i] = std::max(worst[i], std::fabs(cc[i] - cs[i]));
+      worst[i] = std::max(worst[i], std::fabs(c_at_s[i] - cs[i]));
+      apart[i] = std::max(apart[i], std::fabs(cc[i] - cs[i]));
     }
   }
-  double largest = 0;
+  double largest = 0, largest_apart = 0;
   for (int i = 0; i < kNcue; ++i) {
-    const double rel = worst[i] / std::max(peak[i], 1.0);  // of the peak, or of 1 SI unit if smaller
-    largest = std::max(largest, rel);
-    EXPECT_LT(rel, 1e-12) << Moto::head_cues_names()[i];
+    const double scale = std::max(peak[i], 1.0);  // the peak, or 1 SI unit if smaller
+    largest = std::max(largest, worst[i] / scale);
+    largest_apart = std::max(largest_apart, apart[i] / scale);
+    EXPECT_LT(worst[i] / scale, 1e-12) << Moto::head_cues_names()[i];
   }
-  std::printf("C against C++ stepper over 2000 steps of the pulse: largest cue difference %.2e of its size\n", largest);
+  std::printf("C against C++ cues at the C stepper's state over 2000 steps of the pulse: largest difference %.2e "
+              "of its size (of the two separate runs: %.2e)\n",
+              largest, largest_apart);
   // The state is unchanged by asking, and bad arguments are refused.
   const double t_before = s.t, x0_before = s.x[0];
   double c[kNcue];
